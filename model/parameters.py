@@ -1,0 +1,154 @@
+"""Every constant of the terrain mobility model, in one place.
+
+Each field cites the equation or table of the paper (seed/terrain-mobility-model.txt)
+it comes from.  Model functions take a ``params`` keyword defaulting to
+:data:`DEFAULTS`; to change a constant make a copy with
+:func:`ModelParameters.with_overrides`::
+
+    p = DEFAULTS.with_overrides(obstacle_loss_k=0.2, lateral_limit_deg=10.0)
+
+Nothing here imports QGIS: the model package is pure numpy/scipy.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields, replace
+from typing import Tuple
+
+__all__ = ["ModelParameters", "DEFAULTS"]
+
+
+@dataclass(frozen=True)
+class ModelParameters:
+    # --- general -----------------------------------------------------------------
+    gravity_m_s2: float = 9.81
+    """g, eq 2.1-2.3 and 3.3 (m/s²)."""
+
+    # --- Machine object, §2 ------------------------------------------------------
+    front_tare_share: float = 0.6
+    """Share of the tractor's own mass carried by the front bogie, eq 2.1 (Anttila 1998)."""
+    rear_tare_share: float = 0.4
+    """Share of the tractor's own mass carried by the rear bogie, eq 2.2."""
+    deflection_a: float = 0.365
+    """Constant term of the tyre deflection model, eq 2.5 (Saarilahti 2002a)."""
+    deflection_b_kpa: float = 170.0
+    """Pressure term of eq 2.5: δ = (a + b/p_i)·W_i/1000 (b in kPa)."""
+    contact_exponent_b: float = 0.8
+    """Exponent of tyre breadth in eq 2.6/2.8 (Maclaurin 1997)."""
+    contact_exponent_d: float = 0.8
+    """Exponent of tyre diameter in eq 2.6/2.8."""
+    contact_exponent_delta: float = 0.4
+    """Exponent of deflection in eq 2.6/2.8."""
+    power_factor_din: float = 0.55
+    """Usable share of DIN-rated engine power, §2.1.5 (Saarilahti 1991)."""
+    power_factor_sae: float = 0.50
+    """Usable share of SAE-rated engine power, §2.1.5."""
+    min_speed_m_s: float = 0.1
+    """Minimum velocity of the power check, eq 2.11 (m/s)."""
+    max_speed_m_s: float = 1.0
+    """Default top speed off road, used for the time cost (m/s); not in the paper."""
+
+    # --- Terrain object: slope, §3.1.1 -----------------------------------------
+    slope_max_expulsive_deg: float = -5.0
+    """Downhill angle of maximum expulsive force, table 3.1 (°)."""
+    slope_zero_deg: float = -10.0
+    """Downhill angle where slope force changes sign again, table 3.1 (°)."""
+    slope_steep_deg: float = -15.0
+    """Downhill angle below which μ_G = sin(|α| − 10°), table 3.1 / seed-notes 6 (°)."""
+    slope_steep_offset_deg: float = 10.0
+    """Offset of the steep-downhill piece μ_G = sin(|α| − offset), seed-notes 6 (°)."""
+    lateral_limit_deg: float = 8.5
+    """Lateral inclination above which a move is no-go, §3.1.1 (°)."""
+
+    # --- obstacles, §3.1.2 --------------------------------------------------------
+    obstacle_loss_k: float = 0.3
+    """Energy loss factor k of eq 3.4 (Saarilahti 1997: 0.1-0.3)."""
+
+    # --- coefficient of disadvantage, §3.1.3 -------------------------------------
+    disadvantage_min: float = 0.1
+    """Floor of the coefficient of disadvantage (seed-notes 8): 0 would make a free corridor."""
+
+    # --- snow, §3.2.1 -------------------------------------------------------------
+    snow_low_density_kn_m: float = 35.0
+    """F_S = 35·h for low-density snow, eq 3.5 (kN per m of snow depth)."""
+    snow_high_density_kn_m: float = 60.0
+    """F_S = 60·h for high-density snow, eq 3.6 (kN per m)."""
+    snow_chains_fraction: float = 0.30
+    """Snow depth / wheel diameter above which chains are needed (Nuttal & McGowan 1962)."""
+    snow_limit_fraction: float = 0.50
+    """Snow depth / wheel diameter above which even chained tyres fail (Saarilahti 1991)."""
+
+    # --- bearing capacity, §3.2.2 -------------------------------------------------
+    ss_cohesion_factor: float = 1.3
+    """Factor of the cohesive term of eq 3.10 (Silversides & Sundberg 1989)."""
+    ss_friction_factor: float = 0.6
+    """Factor of the frictional term of eq 3.10."""
+    n_gamma_coeffs: Tuple[float, float, float, float] = (0.0488, -3.6055, 90.9482, -760.7648)
+    """Cubic of eq 3.12: Nγ = c0·φ³ + c1·φ² + c2·φ + c3 (Balla 1962 nomograms), φ in °."""
+    n_gamma_valid_deg: Tuple[float, float] = (20.0, 40.0)
+    """Range of φ where eq 3.12 is valid (°); outside it φ is clamped (docs/model.md)."""
+    skempton_base: float = 5.0
+    """Base value of Skempton's N_c, eq 3.14."""
+    skempton_shape: float = 0.2
+    """Shape and depth factor of eq 3.14: (1 + 0.2·B*/L*)(1 + 0.2·d/B*)."""
+
+    # --- rolling resistance, §3.2.3 ---------------------------------------------
+    tyre_internal_rolling: float = 0.04
+    """Tyre internal rolling resistance, eq 3.18."""
+    frozen_soil_rolling: float = 0.02
+    """Soil part of rolling resistance on frozen ground, §3.2.5.2 (total 0.06)."""
+    ice_rolling: float = 0.015
+    """Rolling resistance coefficient on ice, §3.2.6."""
+    paved_road_rolling: float = 0.015
+    """Rolling on a paved road: the minimum horizontal resistance F_min, §7.1 / seed-notes 7."""
+
+    # --- moisture, §3.2.4 -----------------------------------------------------------
+    moisture_theta_dry_deg: float = 30.0
+    """θ of eq 3.21 at water content 0 (°); 0° at the liquid limit, linear between."""
+
+    # --- frost, §3.2.5 --------------------------------------------------------------
+    tan_beta_peat: float = 0.9
+    """Pressure spreading tanβ in frozen peat, eq 3.22 (Onninen 1992)."""
+    tan_beta_mineral: float = 1.0
+    """Pressure spreading tanβ in frozen mineral soils, eq 3.22."""
+    frozen_min_depth_m: float = 0.05
+    """Frost depth from which a cell counts as frozen (rolling 0.06, eq 3.22-3.23), m."""
+
+    # --- ice, §3.2.6 -------------------------------------------------------------------
+    ice_table_cm: Tuple[float, ...] = (20, 25, 30, 40, 50, 60, 70, 80, 90, 100, 105)
+    """Effective ice depth column of table 3.7 (cm)."""
+    ice_table_t: Tuple[float, ...] = (2.0, 3.0, 4.5, 7.0, 12.0, 17.0, 23.0, 31.0, 39.0, 48.0, 60.0)
+    """Maximum vehicle mass column of table 3.7 (t)."""
+    ice_snow_ice_weight: float = 0.5
+    """Share of snow ice counted in the effective ice depth, §3.2.6."""
+    ice_thaw_reduction_t_per_day: float = 5.0
+    """Reduction of the allowed mass per day with mean temperature above 0 °C (t/day)."""
+    ice_allowance_cm_per_day: float = 10.0
+    """Above 105 cm: one thaw day without reduction per this many cm of ice (cm)."""
+    ice_stop_temp_c: float = 4.0
+    """Above this air temperature haulage on ice stops at once (°C)."""
+
+    # --- Weather object, §6 ----------------------------------------------------------
+    thaw_coefficient: float = 1.1
+    """Thaw depth d = 1.1·√F, eq 6.3 (cm, °C·h)."""
+    snow_insulation_cm: Tuple[float, ...] = (0, 10, 20, 30, 40, 50, 60, 70)
+    """Snow depth column of table 6.2 (cm); 0 cm → a = 1 (bare ground)."""
+    snow_insulation_a: Tuple[float, ...] = (1.0, 0.90, 0.60, 0.40, 0.20, 0.15, 0.10, 0.05)
+    """Coefficient a of eq 6.2 (table 6.2); constant 0.05 beyond 70 cm."""
+
+    # ---------------------------------------------------------------------------------
+    def with_overrides(self, **overrides) -> "ModelParameters":
+        """A copy with some constants replaced; unknown names raise ``KeyError``."""
+        names = {f.name for f in fields(self)}
+        unknown = sorted(set(overrides) - names)
+        if unknown:
+            raise KeyError(f"unknown model parameter(s): {', '.join(unknown)}")
+        return replace(self, **overrides)
+
+    def as_dict(self) -> dict:
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+DEFAULTS = ModelParameters()
+"""The paper's values."""
+
