@@ -1,0 +1,7 @@
+"""Processing algorithms of the provider.  Append new algorithm classes to ALGORITHMS."""
+
+from .machinereport import MachineReportAlgorithm
+
+ALGORITHMS = [
+    MachineReportAlgorithm,
+]

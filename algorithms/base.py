@@ -1,0 +1,173 @@
+"""Shared base of all Terrain Mobility algorithms: naming, help, icons, checks, outputs.
+
+Algorithms stay thin: parse parameters → call the model → write outputs → style.
+Everything common lives here (see also :mod:`.machine_params` and :mod:`.raster_io`).
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Callable, Dict, List, Optional
+
+from qgis.core import (
+    QgsProcessingAlgorithm,
+    QgsProcessingContext,
+    QgsProcessingException,
+    QgsProcessingLayerPostProcessorInterface,
+    QgsRasterLayer,
+    QgsVectorLayer,
+)
+
+from ..i18n_support import tr
+from ..resources_support import icon, resource_path
+
+DOCS_URL = "https://github.com/terrain-mobility/terrain_mobility/blob/main/docs/algorithms.md"
+
+GROUPS: Dict[str, str] = {
+    "machine": "Machine",
+    "terrain": "Terrain",
+    "weather": "Weather",
+    "routing": "Routing",
+    "workflow": "Workflow",
+}
+
+
+def group_name(group_id: str) -> str:
+    # The literal tr() calls let pylupdate see the group names.
+    names = {
+        "machine": tr("Machine"),
+        "terrain": tr("Terrain"),
+        "weather": tr("Weather"),
+        "routing": tr("Routing"),
+        "workflow": tr("Workflow"),
+    }
+    return names.get(group_id, group_id)
+
+
+class TerrainMobilityAlgorithm(QgsProcessingAlgorithm):
+    """Base class.  Subclasses set ``ALG_ID``, ``GROUP_ID`` and implement
+    ``displayName``, ``shortHelpString``, ``initAlgorithm``, ``processAlgorithm``;
+    they may add ``check_parameters`` returning a list of problems."""
+
+    ALG_ID = ""
+    GROUP_ID = ""
+    TAGS = ""
+
+    # --- naming --------------------------------------------------------------
+    def name(self):
+        return self.ALG_ID
+
+    def group(self):
+        return group_name(self.GROUP_ID)
+
+    def groupId(self):  # noqa: N802
+        return self.GROUP_ID
+
+    def tags(self):
+        return [t.strip() for t in tr(self.TAGS).split(",") if t.strip()] if self.TAGS else []
+
+    def icon(self):
+        return icon(self.ALG_ID)
+
+    def svgIconPath(self):  # noqa: N802
+        from ..resources_support import icon_path
+
+        return icon_path(self.ALG_ID)
+
+    def helpUrl(self):  # noqa: N802
+        return f"{DOCS_URL}#{self.ALG_ID}"
+
+    def createInstance(self):  # noqa: N802
+        return type(self)()
+
+    def tr(self, text: str) -> str:
+        return tr(text)
+
+    # --- checks ----------------------------------------------------------------
+    def check_parameters(self, parameters, context) -> List[str]:
+        """Problems found before running (override); each names the parameter and range."""
+        return []
+
+    def checkParameterValues(self, parameters, context):  # noqa: N802
+        ok, msg = super().checkParameterValues(parameters, context)
+        if not ok:
+            return ok, msg
+        try:
+            problems = self.check_parameters(parameters, context)
+        except QgsProcessingException as exc:
+            problems = [str(exc)]
+        if problems:
+            return False, "\n".join(problems)
+        return True, ""
+
+    @staticmethod
+    def fail(message: str):
+        """Raise the error a forester sees (already translated text)."""
+        raise QgsProcessingException(message)
+
+    @staticmethod
+    def is_set(parameters, name: str) -> bool:
+        """True when an optional parameter was given a value (not None / empty)."""
+        value = parameters.get(name)
+        return value is not None and value != "" and not (isinstance(value, float) and value != value)
+
+    def require_projected(self, layer, what: str = "DEM"):
+        """Refuse a geographic CRS: cell sizes must be metres."""
+        if layer is None:
+            self.fail(tr("The {0} layer could not be read.").format(what))
+        crs = layer.crs()
+        if not crs.isValid():
+            self.fail(tr("The {0} has no valid coordinate reference system.").format(what))
+        if crs.isGeographic():
+            self.fail(
+                tr(
+                    "The {0} is in a geographic CRS ({1}, degrees). Terrain Mobility needs metres: "
+                    "reproject it first to a projected CRS such as ETRS-TM35FIN (EPSG:3067) with "
+                    "Raster ▸ Projections ▸ Warp (Reproject)."
+                ).format(what, crs.authid())
+            )
+
+    # --- outputs -----------------------------------------------------------------
+    def load_on_completion(
+        self,
+        context: QgsProcessingContext,
+        path: str,
+        name: str,
+        output_name: str,
+        style: Optional[Callable] = None,
+        qml: Optional[str] = None,
+    ):
+        """Load an output into the project when the run ends, applying a style.
+
+        ``style`` is a callable taking the layer; ``qml`` a file under resources/styles/.
+        qgis_process has no project: there the call is harmless.
+        """
+        if not path or not context.project():
+            return
+        details = QgsProcessingContext.LayerDetails(name, context.project(), output_name)
+        if style is not None or qml is not None:
+            post = _StylePostProcessor(style, resource_path("styles", qml) if qml else None)
+            _POST_PROCESSORS.append(post)
+            details.setPostProcessor(post)
+        context.addLayerToLoadOnCompletion(path, details)
+
+
+_POST_PROCESSORS: List[QgsProcessingLayerPostProcessorInterface] = []
+
+
+class _StylePostProcessor(QgsProcessingLayerPostProcessorInterface):
+    """Applies a style when Processing loads an output layer (kept alive in a list)."""
+
+    def __init__(self, style=None, qml_path=None):
+        super().__init__()
+        self.style = style
+        self.qml_path = qml_path
+
+    def postProcessLayer(self, layer, context, feedback):  # noqa: N802
+        if not isinstance(layer, (QgsRasterLayer, QgsVectorLayer)):
+            return
+        if self.qml_path and os.path.exists(self.qml_path):
+            layer.loadNamedStyle(self.qml_path)
+        if self.style is not None:
+            self.style(layer)
+        layer.triggerRepaint()

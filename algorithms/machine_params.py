@@ -1,0 +1,197 @@
+"""The machine parameter block, defined once and shared by every algorithm that needs a machine.
+
+Order of precedence: the ``PRESET`` gives every value; a ``MACHINE_FILE`` (JSON,
+as written by *Machine report*) replaces the preset; each machine parameter given
+explicitly overrides both.  Tyre, pressure and wheel parameters apply to both bogies
+(``WHEELS_REAR`` overrides the rear bogie alone, e.g. a 6-wheel harvester).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import List, Optional, Tuple
+
+from qgis.core import (
+    QgsProcessingException,
+    QgsProcessingParameterDefinition,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterNumber,
+)
+
+from ..i18n_support import tr
+from ..model.machine import MACHINE_TYPES, POWER_NORMS, Machine
+from ..model.machine_io import MachineError, load_presets, problems, read_machine_file
+
+PRESET = "PRESET"
+MACHINE_FILE = "MACHINE_FILE"
+MACHINE_TYPE = "MACHINE_TYPE"
+POWER_NORM = "POWER_NORM"
+
+
+@dataclass(frozen=True)
+class NumberParam:
+    name: str
+    fields: Tuple[str, ...]  # Machine fields it sets
+    label: str
+    integer: bool = False
+    advanced: bool = False
+
+
+def _number_params() -> List[NumberParam]:
+    return [
+        NumberParam("TARE_MASS_KG", ("tare_mass_kg",), tr("Tractor's own (tare) mass M_T [kg]")),
+        NumberParam("LOAD_MASS_KG", ("load_mass_kg",), tr("Load mass M_L [kg] (load-bearing machines)")),
+        NumberParam("BOGIE_MASS_KG", ("bogie_mass_kg",), tr("Bogie mass M_B [kg]")),
+        NumberParam(
+            "WHEELS_PER_AXLE", ("wheels_front", "wheels_rear"), tr("Wheels per axle (bogie) n_w"), integer=True
+        ),
+        NumberParam("TYRE_WIDTH_M", ("tyre_width_front_m", "tyre_width_rear_m"), tr("Tyre breadth b [m]")),
+        NumberParam(
+            "TYRE_DIAMETER_M", ("tyre_diameter_front_m", "tyre_diameter_rear_m"), tr("Tyre diameter d [m]")
+        ),
+        NumberParam(
+            "INFLATION_PRESSURE_KPA",
+            ("inflation_pressure_front_kpa", "inflation_pressure_rear_kpa"),
+            tr("Tyre inflation pressure p_i [kPa]"),
+        ),
+        NumberParam("ENGINE_POWER_KW", ("engine_power_kw",), tr("Engine power (as rated) [kW]")),
+        NumberParam(
+            "WHEELS_REAR", ("wheels_rear",), tr("Wheels on the rear bogie, if different"), integer=True, advanced=True
+        ),
+        NumberParam("WIDTH_M", ("width_m",), tr("Machine width w [m]"), advanced=True),
+        NumberParam("HEIGHT_M", ("height_m",), tr("Machine height h [m]"), advanced=True),
+        NumberParam("LENGTH_M", ("length_m",), tr("Machine length l [m]"), advanced=True),
+        NumberParam("GROUND_CLEARANCE_M", ("ground_clearance_m",), tr("Ground clearance (highest obstacle) [m]"),
+                    advanced=True),
+        NumberParam("MAX_SPEED_M_S", ("max_speed_m_s",), tr("Top speed off road [m/s]"), advanced=True),
+    ]
+
+
+def preset_options():
+    """(ids, labels) of the shipped presets, in file order."""
+    presets = load_presets()
+    return list(presets), [f"{m.name}" for m in presets.values()]
+
+
+def add_machine_parameters(alg) -> None:
+    """Add the machine block to ``alg`` (call from ``initAlgorithm``)."""
+    ids, _labels = preset_options()
+    # Static strings: scripts and models pass PRESET=jd1110d (stable ids, not indexes).
+    p = QgsProcessingParameterEnum(
+        PRESET, tr("Machine preset"), options=ids, defaultValue=ids[0],
+    )
+    p.setUsesStaticStrings(True)
+    alg.addParameter(p)
+    alg.addParameter(
+        QgsProcessingParameterFile(
+            MACHINE_FILE,
+            tr("Machine file (JSON, replaces the preset)"),
+            behavior=QgsProcessingParameterFile.File,
+            extension="json",
+            optional=True,
+        )
+    )
+    p = QgsProcessingParameterEnum(MACHINE_TYPE, tr("Machine type"), options=list(MACHINE_TYPES), optional=True)
+    p.setUsesStaticStrings(True)
+    alg.addParameter(p)
+    for spec in _number_params():
+        p = QgsProcessingParameterNumber(
+            spec.name,
+            spec.label,
+            type=QgsProcessingParameterNumber.Integer if spec.integer else QgsProcessingParameterNumber.Double,
+            defaultValue=None,
+            optional=True,
+        )
+        if spec.advanced:
+            p.setFlags(p.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
+        alg.addParameter(p)
+    p = QgsProcessingParameterEnum(POWER_NORM, tr("Engine power norm (DIN ×0.55, SAE ×0.50)"),
+                                   options=list(POWER_NORMS), optional=True)
+    p.setUsesStaticStrings(True)
+    alg.addParameter(p)
+
+
+def preset_help() -> str:
+    """Help text lines listing the presets (for shortHelpString)."""
+    ids, labels = preset_options()
+    return "<br>".join(f"<b>{i}</b>: {n}" for i, n in zip(ids, labels))
+
+
+def machine_help() -> str:
+    return tr(
+        "<h3>Machine</h3><p>Pick a <b>preset</b>, or a <b>machine file</b> (JSON written by "
+        "<i>Machine report</i>), then override any value: masses in kg, tyre breadth and diameter "
+        "in m, inflation pressure in kPa, engine power in kW (DIN or SAE rating). Values left empty "
+        "come from the preset or file. Tyre, pressure and wheel values apply to both bogies. "
+        "An unloaded machine (harvester) carries no load.</p><p>Presets:<br>{0}</p>"
+    ).format(preset_help())
+
+
+def _is_set(parameters, name) -> bool:
+    value = parameters.get(name)
+    return value is not None and value != ""
+
+
+def _machine(alg, parameters, context) -> Tuple[Optional[Machine], List[str]]:
+    """Build the machine; return (machine or None, problems)."""
+    presets = load_presets()
+    preset = alg.parameterAsEnumString(parameters, PRESET, context) if _is_set(parameters, PRESET) else ""
+    preset = preset or next(iter(presets))
+    if preset not in presets:
+        return None, [
+            tr("Machine preset '{0}' is unknown. Choose one of: {1}.").format(preset, ", ".join(presets))
+        ]
+    machine = presets[preset]
+    path = alg.parameterAsFile(parameters, MACHINE_FILE, context) if _is_set(parameters, MACHINE_FILE) else ""
+    if path:
+        try:
+            machine = read_machine_file(path, base=machine)
+        except MachineError as exc:
+            return None, [tr("MACHINE_FILE: {0}").format(str(exc))]
+    changes = {}
+    given = []
+    if _is_set(parameters, MACHINE_TYPE):
+        changes["machine_type"] = alg.parameterAsEnumString(parameters, MACHINE_TYPE, context)
+    if _is_set(parameters, POWER_NORM):
+        changes["power_norm"] = alg.parameterAsEnumString(parameters, POWER_NORM, context)
+    for spec in _number_params():
+        if not _is_set(parameters, spec.name):
+            continue
+        if spec.integer:
+            value = alg.parameterAsInt(parameters, spec.name, context)
+        else:
+            value = alg.parameterAsDouble(parameters, spec.name, context)
+        given.append(spec)
+        for field in spec.fields:
+            changes[field] = value
+    machine = replace(machine, **changes)
+    if changes and not path:
+        machine = replace(machine, name=f"{machine.name} (modified)")
+    found = problems(machine)
+    if found:
+        # Name the parameter the user typed, not the model field.
+        by_field = {f: s.name for s in given for f in s.fields}
+        named = []
+        for msg in found:
+            field = msg.split(" ", 1)[0]
+            pname = by_field.get(field)
+            if pname:
+                named.append(tr("{0}: {1}").format(pname, msg))
+            else:
+                named.append(msg)
+        return None, named
+    return machine, []
+
+
+def machine_problems(alg, parameters, context) -> List[str]:
+    """For ``check_parameters``: every problem of the machine block."""
+    return _machine(alg, parameters, context)[1]
+
+
+def machine_from_parameters(alg, parameters, context) -> Machine:
+    """The machine the user chose; raises QgsProcessingException with a clear message."""
+    machine, found = _machine(alg, parameters, context)
+    if found:
+        raise QgsProcessingException("\n".join(found))
+    return machine

@@ -1,0 +1,26 @@
+"""The Processing provider ``terrainmobility``."""
+
+from qgis.core import QgsProcessingProvider
+
+from .i18n_support import tr
+from .resources_support import icon
+
+
+class TerrainMobilityProvider(QgsProcessingProvider):
+    def id(self):
+        return "terrainmobility"
+
+    def name(self):
+        return tr("Terrain mobility")
+
+    def longName(self):  # noqa: N802
+        return tr("Terrain mobility: trafficability and off-road routing for forest machines")
+
+    def icon(self):
+        return icon("terrain_mobility")
+
+    def loadAlgorithms(self):  # noqa: N802
+        from .algorithms import ALGORITHMS
+
+        for cls in ALGORITHMS:
+            self.addAlgorithm(cls())

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Idempotent set-up on Debian 12: system packages, a --system-site-packages venv from
+# Debian's /usr/bin/python3, pinned test tools, and the plugin linked into the QGIS profile
+# used by qgis_process.  Safe to run again: it only installs what is missing.
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+VENV="$ROOT/.venv"
+
+APT_PACKAGES=(qgis python3-qgis qgis-providers python3-gdal gdal-bin python3-numpy python3-scipy
+  python3-venv python3-pip python3-numba grass-core xvfb xauth qttools5-dev-tools pyqt5-dev-tools
+  zip unzip)
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+
+missing=()
+for p in "${APT_PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "== installing Debian packages: ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+# The venv must come from Debian's python (QGIS embeds it), never from pyenv.
+if [ ! -x "$VENV/bin/python" ] || ! "$VENV/bin/python" -c "import qgis.core, osgeo.gdal" 2>/dev/null; then
+  echo "== creating venv $VENV"
+  rm -rf "$VENV"
+  env -u PYTHONPATH -u PYTHONHOME PATH=/usr/bin:/bin /usr/bin/python3 -m venv --system-site-packages "$VENV"
+fi
+# Test tools only, pinned, with --no-deps: pip must never bring numpy/scipy/GDAL here.
+if ! "$VENV/bin/python" -c "import pytest, pytest_qgis, hypothesis" 2>/dev/null || [ ! -x "$VENV/bin/ruff" ]; then
+  echo "== installing test tools into the venv"
+  "$VENV/bin/pip" install -q --disable-pip-version-check --no-deps -r "$ROOT/requirements-dev.txt"
+fi
+"$VENV/bin/python" - <<'PY'
+import numpy, osgeo.gdal
+assert numpy.__version__.startswith("1."), f"numpy {numpy.__version__} in the venv would break Debian's GDAL"
+PY
+
+# Make the plugin visible to qgis_process: link the repository into the default profile.
+PLUGINS="$HOME/.local/share/QGIS/QGIS3/profiles/default/python/plugins"
+mkdir -p "$PLUGINS"
+if [ ! -e "$PLUGINS/terrain_mobility" ]; then
+  ln -s "$ROOT" "$PLUGINS/terrain_mobility"
+fi
+"$ROOT/scripts/qgis_process.sh" plugins enable terrain_mobility >/dev/null 2>&1 || true
+echo "== set-up complete"
