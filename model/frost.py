@@ -1,0 +1,83 @@
+"""Frozen ground, §3.2.5 of the paper (eq 3.22-3.23, seed-notes 14).
+
+Frost acts as a pressure-spreading plate (Onninen 1992): the tyre's load reaches the
+unfrozen soil below the frozen layer of depth d over a larger rectangle
+B*' × L*' = (B* + 2·d·tanβ) × (L* + 2·d·tanβ).  The frozen safe wheel load is
+K × eq 3.10 with K = B*'L*'/(B*L*) (3.22) and N_c of eq 3.23.  tanβ is 0.9 in peat,
+1.0 in mineral soils (the soil table's ``tan_beta`` column, defaults from parameters).
+
+Frozen frictional soils (a modelling choice, docs/model-terrain.md): the paper applies
+Onninen's formula to all soils; eq 3.10 for a frictional soil has only its Nγ term (the
+Nc term vanishes with c = 0), so a frozen frictional soil gets K × eq 3.11 — the
+spreading plate multiplies the unfrozen capacity.  A frictional row with a cohesion
+uses the full eq 3.10 with N_c of eq 3.23.
+
+Rolling on frozen ground is 0.04 + 0.02 = 0.06 whatever the soil (§3.2.5.2).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .parameters import DEFAULTS, ModelParameters
+from .soil import n_gamma, safe_wheel_load_kn, skempton_nc
+
+__all__ = [
+    "spread_sides_m",
+    "frost_spread_factor",
+    "frozen_nc",
+    "frozen_safe_wheel_load_kn",
+    "frozen_rolling_coeff",
+    "is_frozen",
+]
+
+
+def spread_sides_m(short_side_m, long_side_m, frost_depth_m, tan_beta):
+    """B*' = B* + 2·d·tanβ and L*' = L* + 2·d·tanβ (§3.2.5.1), m."""
+    grow = 2.0 * np.asarray(frost_depth_m, float) * np.asarray(tan_beta, float)
+    return np.asarray(short_side_m, float) + grow, np.asarray(long_side_m, float) + grow
+
+
+def frost_spread_factor(short_side_m, long_side_m, frost_depth_m, tan_beta):
+    """K of eq 3.22: K = B*'·L*' / (B*·L*) (≥ 1; 1 without frost)."""
+    b2, l2 = spread_sides_m(short_side_m, long_side_m, frost_depth_m, tan_beta)
+    return b2 * l2 / (np.asarray(short_side_m, float) * np.asarray(long_side_m, float))
+
+
+def frozen_nc(short_side_m, long_side_m, frost_depth_m, tan_beta, params: ModelParameters = DEFAULTS):
+    """N_c on frozen ground, eq 3.23: 5·(1 + 0.2·B*'/L*')·(1 + 0.2·d/B*'), d = frost depth (m)."""
+    b2, l2 = spread_sides_m(short_side_m, long_side_m, frost_depth_m, tan_beta)
+    return skempton_nc(b2, l2, frost_depth_m, params)
+
+
+def frozen_safe_wheel_load_kn(
+    contact_radius_m,
+    short_side_m,
+    long_side_m,
+    frost_depth_m,
+    tan_beta,
+    shear_strength,
+    unit_weight_kn_m3=0.0,
+    friction_angle_deg=None,
+    params: ModelParameters = DEFAULTS,
+):
+    """Safe wheel load on frozen ground: K × eq 3.10 with N_c of eq 3.23 (kN), seed-notes 14.
+
+    ``shear_strength`` is the c (or τ of eq 3.21) of the unfrozen soil below; for a
+    frictional soil pass its φ as ``friction_angle_deg`` (and γ) to add the Nγ term
+    of eq 3.10 (φ clamped as in eq 3.12); ``None`` means no frictional term.
+    """
+    k = frost_spread_factor(short_side_m, long_side_m, frost_depth_m, tan_beta)
+    nc = frozen_nc(short_side_m, long_side_m, frost_depth_m, tan_beta, params)
+    ng = 0.0 if friction_angle_deg is None else n_gamma(friction_angle_deg, params)
+    return k * safe_wheel_load_kn(contact_radius_m, shear_strength, nc, unit_weight_kn_m3, ng, params)
+
+
+def is_frozen(frost_depth_m, params: ModelParameters = DEFAULTS):
+    """True where the frost depth reaches ``params.frozen_min_depth_m`` (the cell counts as frozen)."""
+    return np.asarray(frost_depth_m, float) >= params.frozen_min_depth_m
+
+
+def frozen_rolling_coeff(params: ModelParameters = DEFAULTS):
+    """Rolling resistance coefficient on frozen ground, §3.2.5.2: 0.04 + 0.02 = 0.06."""
+    return params.tyre_internal_rolling + params.frozen_soil_rolling

@@ -1,0 +1,79 @@
+"""Rolling resistance, §3.2.3 of the paper (eq 3.17-3.20, with the virtual wheel of eq 2.7).
+
+Sinkage z = q·b/E (3.19, seed-notes 5: b the tyre breadth, E in kPa, z in m); the
+virtual (hypothetical rigid) wheel radius R of eq 2.7 from
+:func:`model.machine.virtual_wheel_radius_m`; μ_R = 0.04 + z/√(2·R·z) (3.18), written
+as 0.04 + √(z/(2R)) so that z = 0 (R = ∞) gives exactly 0.04; F_Ri = μ_R·W_i (3.17),
+F_R = Σ F_Ri over all wheels (3.20).
+
+Geometry guard: where the sinkage reaches the wheel radius, or eq 2.7 has a negative
+square root (z + δ > 2r), the wheel cannot roll: :func:`rolling_geometry_ok` is False,
+the coefficient is ``inf`` (never NaN) and the cell is no-go (reason SINKAGE).
+
+Young's modulus and moisture: the paper says moisture "can be taken into account
+modifying Young's modulus" but gives no relation; this model does not modify E
+(the soil table's E is used as it is).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .machine import virtual_wheel_radius_m
+from .parameters import DEFAULTS, ModelParameters
+
+__all__ = [
+    "sinkage_m",
+    "rolling_geometry_ok",
+    "rolling_coeff",
+    "wheel_rolling_resistance_kn",
+    "total_rolling_resistance_kn",
+]
+
+
+def sinkage_m(contact_pressure_kpa, tyre_width_m, youngs_modulus_kpa):
+    """Initial settlement under the tyre (Janbu et al. 1956), eq 3.19: z = q·B/E (m)."""
+    return (
+        np.asarray(contact_pressure_kpa, float)
+        * np.asarray(tyre_width_m, float)
+        / np.asarray(youngs_modulus_kpa, float)
+    )
+
+
+def rolling_geometry_ok(sinkage, wheel_radius_m, deflection):
+    """True where the virtual wheel of eq 2.7 exists: 0 ≤ z < r and z + δ ≤ 2r."""
+    z = np.asarray(sinkage, float)
+    r = np.asarray(wheel_radius_m, float)
+    with np.errstate(invalid="ignore"):
+        radius = virtual_wheel_radius_m(z, r, deflection)
+    return (z >= 0) & (z < r) & ~np.isnan(radius)
+
+
+def rolling_coeff(sinkage, wheel_radius_m, deflection, params: ModelParameters = DEFAULTS):
+    """Rolling resistance coefficient with the virtual wheel, eq 3.18: μ_R = 0.04 + z/√(2Rz).
+
+    ``inf`` where :func:`rolling_geometry_ok` fails.
+    """
+    z = np.asarray(sinkage, float)
+    ok = rolling_geometry_ok(z, wheel_radius_m, deflection)
+    zs = np.where(ok, z, 0.0)
+    radius = virtual_wheel_radius_m(zs, wheel_radius_m, deflection)
+    radius = np.where(ok & np.isfinite(radius) & (radius > 0), radius, np.inf)
+    mu = params.tyre_internal_rolling + np.sqrt(zs / (2.0 * radius))
+    return np.where(ok, mu, np.inf)
+
+
+def wheel_rolling_resistance_kn(rolling_coefficient, wheel_load_kn):
+    """Rolling resistance of one wheel, eq 3.17: F_Ri = μ_R·W_i (kN)."""
+    return np.asarray(rolling_coefficient, float) * np.asarray(wheel_load_kn, float)
+
+
+def total_rolling_resistance_kn(rolling_coefficients, wheel_loads_kn, wheel_counts):
+    """Total rolling resistance, eq 3.20: F_R = Σ F_Ri = Σ_axles n_axle·μ_axle·W_axle (kN).
+
+    The three arguments are sequences with one entry per axle (bogie).
+    """
+    total = 0.0
+    for mu, w, n in zip(rolling_coefficients, wheel_loads_kn, wheel_counts):
+        total = total + float(n) * wheel_rolling_resistance_kn(mu, w)
+    return np.asarray(total, float)

@@ -1,0 +1,48 @@
+"""Snow resistance, §3.2.1 of the paper (eq 3.5-3.6, seed-notes 11).
+
+F_S is a resistance of the whole machine (kN), not of a wheel: the paper's eq 3.5/3.6
+give it from the snow depth alone, so it is added once to the machine's horizontal
+resistance F_b.  Depth limits use the wheel diameter d: above 30 % of d the machine
+needs tyre chains (Nuttal & McGowan 1962), above 50 % even chained tyres fail
+(Saarilahti 1991).  Without chains > 30 % d is no-go; with chains > 50 % d is no-go;
+where 30 % d < h ≤ 50 % d chains are always reported as needed.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .parameters import DEFAULTS, ModelParameters
+
+__all__ = ["snow_resistance_kn", "snow_depth_ratio", "chains_needed", "snow_passable"]
+
+
+def snow_resistance_kn(snow_depth_m, high_density=False, params: ModelParameters = DEFAULTS):
+    """Snow resistance of the machine, eq 3.5 (low density: 35·h) or 3.6 (high density: 60·h), kN.
+
+    ``high_density`` may be a bool or a bool array broadcasting with ``snow_depth_m``;
+    negative depths count as 0.
+    """
+    h = np.maximum(np.asarray(snow_depth_m, float), 0.0)
+    coeff = np.where(
+        np.asarray(high_density, bool), params.snow_high_density_kn_m, params.snow_low_density_kn_m
+    )
+    return coeff * h
+
+
+def snow_depth_ratio(snow_depth_m, wheel_diameter_m):
+    """Snow depth as a share of the wheel diameter, h/d."""
+    return np.maximum(np.asarray(snow_depth_m, float), 0.0) / np.asarray(wheel_diameter_m, float)
+
+
+def chains_needed(snow_depth_m, wheel_diameter_m, params: ModelParameters = DEFAULTS):
+    """True where 30 % d < h ≤ 50 % d: the program proposes tyre chains (§3.2.1)."""
+    ratio = snow_depth_ratio(snow_depth_m, wheel_diameter_m)
+    return (ratio > params.snow_chains_fraction) & (ratio <= params.snow_limit_fraction)
+
+
+def snow_passable(snow_depth_m, wheel_diameter_m, chains=False, params: ModelParameters = DEFAULTS):
+    """Go/no-go of the snow depth: h ≤ 30 % d without chains, h ≤ 50 % d with chains."""
+    ratio = snow_depth_ratio(snow_depth_m, wheel_diameter_m)
+    limit = np.where(np.asarray(chains, bool), params.snow_limit_fraction, params.snow_chains_fraction)
+    return ratio <= limit
