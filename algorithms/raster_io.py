@@ -50,6 +50,7 @@ from osgeo import gdal, ogr, osr
 __all__ = [
     "DEFAULT_CREATION_OPTIONS",
     "GridSpec",
+    "OutputSpec",
     "ProcessingCanceled",
     "RasterIOError",
     "Window",
@@ -189,6 +190,19 @@ class Window:
     @property
     def core(self) -> slice:
         return slice(self.halo_top, self.halo_top + self.n_rows)
+
+
+@dataclass(frozen=True)
+class OutputSpec:
+    """One output of :func:`process_blocks`: GeoTIFF ``path``, numpy ``dtype``, ``nodata`` (or None),
+    number of ``bands`` and optional band ``descriptions``.  A plain tuple
+    ``(path, dtype, nodata[, bands[, descriptions]])`` is accepted too."""
+
+    path: str
+    dtype: object
+    nodata: float | None = None
+    bands: int = 1
+    descriptions: tuple[str, ...] = ()
 
 
 # --------------------------------------------------------------------------- grid
@@ -489,18 +503,19 @@ def _hidden_temp(final_path: str) -> str:
 BlockFunc = Callable[[dict[str, np.ndarray], dict[str, np.ndarray], Window], Mapping[str, np.ndarray]]
 
 
-def process_blocks(inputs: Mapping[str, str], outputs: Mapping[str, tuple[str, object, float]],
+def process_blocks(inputs: Mapping[str, str], outputs: Mapping[str, OutputSpec | tuple],
                    func: BlockFunc, grid: GridSpec, block_rows: int | None = None, halo: int = 0,
                    feedback=None, creation_options=DEFAULT_CREATION_OPTIONS,
                    progress_range: tuple[float, float] = (0.0, 100.0)) -> dict[str, str]:
     """Run ``func`` block by block over aligned rasters and write its outputs atomically.
 
     ``inputs``: name → path of a raster already on ``grid`` (see :func:`align_raster`).
-    ``outputs``: name → ``(path, dtype, nodata)``.  For every block ``func(arrays,
+    ``outputs``: name → :class:`OutputSpec` or ``(path, dtype, nodata[, bands])``.  For every block ``func(arrays,
     masks, window)`` gets ``arrays[name]`` (the band in its own dtype, core rows plus
     halo rows) and ``masks[name]`` (bool, True = nodata) and returns a dict name →
     array of the core shape ``(window.n_rows, xsize)`` or the read shape (then the
-    core rows are kept).  Outputs missing from the returned dict are an error.
+    core rows are kept); multi-band outputs return ``(bands, rows, xsize)``.  Outputs
+    missing from the returned dict are an error.
     In float outputs NaN is written as the output's nodata.
 
     Memory: one block of every input and output plus ``func``'s temporaries; GDAL
@@ -514,6 +529,7 @@ def process_blocks(inputs: Mapping[str, str], outputs: Mapping[str, tuple[str, o
     if rows < 1:
         raise ValueError("block_rows must be ≥ 1")
     p0, p1 = progress_range
+    specs = {name: spec if isinstance(spec, OutputSpec) else OutputSpec(*spec) for name, spec in outputs.items()}
     in_ds: dict[str, gdal.Dataset] = {}
     out_ds: dict[str, gdal.Dataset] = {}
     temps: dict[str, str] = {}
@@ -529,14 +545,20 @@ def process_blocks(inputs: Mapping[str, str], outputs: Mapping[str, tuple[str, o
                     )
                 in_ds[name] = ds
             drv = gdal.GetDriverByName("GTiff")
-            for name, (path, dtype, nodata) in outputs.items():
-                tmp = _hidden_temp(path)
+            for name, spec in specs.items():
+                tmp = _hidden_temp(spec.path)
                 temps[name] = tmp
-                ds = drv.Create(tmp, grid.xsize, grid.ysize, 1, _gdal_type(dtype), list(creation_options))
+                ds = drv.Create(tmp, grid.xsize, grid.ysize, spec.bands, _gdal_type(spec.dtype),
+                                list(creation_options))
                 ds.SetGeoTransform(grid.geotransform)
                 ds.SetProjection(grid.wkt)
-                if nodata is not None:
-                    ds.GetRasterBand(1).SetNoDataValue(float(nodata))
+                for i in range(spec.bands):
+                    band = ds.GetRasterBand(i + 1)
+                    if spec.nodata is not None:
+                        band.SetNoDataValue(float(spec.nodata))
+                    if i < len(spec.descriptions):
+                        band.SetDescription(spec.descriptions[i])
+                band = None
                 out_ds[name] = ds
             count = (grid.ysize + rows - 1) // rows
             for index, row_off in enumerate(range(0, grid.ysize, rows)):
@@ -551,17 +573,22 @@ def process_blocks(inputs: Mapping[str, str], outputs: Mapping[str, tuple[str, o
                 for name, ds in in_ds.items():
                     arrays[name], masks[name] = read_window(ds, win.read_off, win.read_rows)
                 result = func(arrays, masks, win)
-                for name, (path, dtype, nodata) in outputs.items():
+                for name, spec in specs.items():
                     if name not in result:
                         raise KeyError(f"block function returned no output {name!r}")
                     arr = np.asarray(result[name])
-                    if arr.shape == (win.read_rows, grid.xsize):
-                        arr = arr[win.core]
-                    if arr.shape != (n, grid.xsize):
-                        raise ValueError(f"output {name!r} has shape {arr.shape}, expected {(n, grid.xsize)}")
-                    if np.dtype(dtype).kind == "f" and nodata is not None:
-                        arr = np.where(np.isnan(arr), nodata, arr)
-                    out_ds[name].GetRasterBand(1).WriteArray(arr.astype(dtype, copy=False), 0, row_off)
+                    if arr.ndim == 2:
+                        arr = arr[np.newaxis]
+                    if arr.shape == (spec.bands, win.read_rows, grid.xsize):
+                        arr = arr[:, win.core]
+                    if arr.shape != (spec.bands, n, grid.xsize):
+                        raise ValueError(f"output {name!r} has shape {arr.shape}, expected "
+                                         f"{(spec.bands, n, grid.xsize)}")
+                    if np.dtype(spec.dtype).kind == "f" and spec.nodata is not None:
+                        arr = np.where(np.isnan(arr), spec.nodata, arr)
+                    arr = arr.astype(spec.dtype, copy=False)
+                    for i in range(spec.bands):
+                        out_ds[name].GetRasterBand(i + 1).WriteArray(arr[i], 0, row_off)
                 for ds in out_ds.values():
                     ds.FlushCache()
                 for ds in in_ds.values():
@@ -579,7 +606,7 @@ def process_blocks(inputs: Mapping[str, str], outputs: Mapping[str, tuple[str, o
                     with contextlib.suppress(OSError):
                         os.remove(tmp)
     final: dict[str, str] = {}
-    for name, (path, _dtype, _nodata) in outputs.items():
-        os.replace(temps[name], path)
-        final[name] = path
+    for name, spec in specs.items():
+        os.replace(temps[name], spec.path)
+        final[name] = spec.path
     return final

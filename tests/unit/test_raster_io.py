@@ -5,6 +5,7 @@ import os
 import numpy as np
 import pytest
 from osgeo import gdal, ogr, osr
+
 from terrain_mobility.algorithms import raster_io as rio
 
 gdal.UseExceptions()
@@ -302,3 +303,16 @@ def test_default_block_rows():
     assert rio.default_block_rows(1000) == 1024 - 1024 % 256  # 2**20 // 1000 = 1048 → 1024
     assert rio.default_block_rows(10_000_000) == 1
     assert rio.default_block_rows(8000) == 131
+
+
+def test_multiband_output_with_descriptions(tmp_path, dem):
+    grid = rio.grid_from_raster(dem)
+    out = str(tmp_path / "two.tif")
+    spec = rio.OutputSpec(out, "float32", -1.0, 2, ("front", "rear"))
+    rio.process_blocks({"dem": dem}, {"two": spec},
+                       lambda a, m, w: {"two": np.stack([a["dem"], -a["dem"] * 0 + 2.0])}, grid, block_rows=5)
+    ds = gdal.Open(out)
+    assert ds.RasterCount == 2 and ds.GetRasterBand(2).GetDescription() == "rear"
+    z = np.arange(120, dtype="float32").reshape(12, 10)
+    assert np.array_equal(ds.GetRasterBand(1).ReadAsArray(), z)
+    assert np.all(ds.GetRasterBand(2).ReadAsArray() == 2.0)
