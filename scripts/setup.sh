@@ -42,8 +42,10 @@ PY
 # Make the plugin visible to qgis_process: link the repository into the default profile.
 PLUGINS="$HOME/.local/share/QGIS/QGIS3/profiles/default/python/plugins"
 mkdir -p "$PLUGINS"
-if [ ! -e "$PLUGINS/terrain_mobility" ]; then
-  ln -s "$ROOT" "$PLUGINS/terrain_mobility"
+if [ -L "$PLUGINS/terrain_mobility" ] || [ ! -e "$PLUGINS/terrain_mobility" ]; then
+  ln -sfn "$ROOT" "$PLUGINS/terrain_mobility"   # re-point a link left by another clone
+else
+  echo "note: $PLUGINS/terrain_mobility is an installed copy, not this clone; qgis_process uses that copy"
 fi
 "$ROOT/scripts/qgis_process.sh" plugins enable terrain_mobility >/dev/null 2>&1 || true
 echo "== set-up complete"
