@@ -137,7 +137,7 @@ class ModelParameters:
     """Coefficient a of eq 6.2 (table 6.2); constant 0.05 beyond 70 cm."""
 
     # ---------------------------------------------------------------------------------
-    def with_overrides(self, **overrides) -> "ModelParameters":
+    def with_overrides(self, **overrides) -> ModelParameters:
         """A copy with some constants replaced; unknown names raise ``KeyError``."""
         names = {f.name for f in fields(self)}
         unknown = sorted(set(overrides) - names)
