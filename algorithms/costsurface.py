@@ -1,0 +1,669 @@
+"""Cost surface (§7.1 horizontal factor (b)): terrain rasters + a machine → resistance, friction, reasons.
+
+Thin Processing glue: parse parameters → align every input to the DEM grid with
+:mod:`.raster_io` (GDAL warp / rasterize) → evaluate
+:func:`model.terrain.horizontal_resistance` block by block → write GeoTIFFs atomically
+→ style and load them.  No physics here.
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+import tempfile
+
+import numpy as np
+from osgeo import ogr, osr
+from qgis.core import (
+    NULL,
+    QgsCoordinateReferenceSystem,
+    QgsExpression,
+    QgsExpressionContext,
+    QgsExpressionContextScope,
+    QgsExpressionContextUtils,
+    QgsFeature,
+    QgsFeatureRequest,
+    QgsField,
+    QgsFields,
+    QgsProcessing,
+    QgsProcessingParameterBoolean,
+    QgsProcessingParameterDefinition,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterExpression,
+    QgsProcessingParameterFeatureSource,
+    QgsProcessingParameterField,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterRasterDestination,
+    QgsProcessingParameterRasterLayer,
+    QgsProcessingUtils,
+)
+from qgis.PyQt.QtCore import QVariant
+
+from ..i18n_support import tr
+from ..model import reasons
+from ..model.machine import machine_summary
+from ..model.soil import SoilTableError, load_soil_table
+from ..model.terrain import CellConditions, horizontal_resistance
+from . import raster_io as rio
+from . import styling
+from .base import TerrainMobilityAlgorithm
+from .machine_params import add_machine_parameters, machine_from_parameters, machine_help, machine_problems
+
+DEM = "DEM"
+REPROJECT_DEM = "REPROJECT_DEM"
+SOIL = "SOIL"
+SOIL_VECTOR = "SOIL_VECTOR"
+SOIL_FIELD = "SOIL_FIELD"
+SOIL_TABLE = "SOIL_TABLE"
+MOISTURE_PCT = "MOISTURE_PCT"
+MOISTURE_RASTER = "MOISTURE_RASTER"
+SNOW_DEPTH_M = "SNOW_DEPTH_M"
+SNOW_DEPTH_RASTER = "SNOW_DEPTH_RASTER"
+FROST_DEPTH_M = "FROST_DEPTH_M"
+FROST_DEPTH_RASTER = "FROST_DEPTH_RASTER"
+OBSTACLE_M_PER_M = "OBSTACLE_M_PER_M"
+OBSTACLE_RASTER = "OBSTACLE_RASTER"
+OBSTACLE_HEIGHT_M = "OBSTACLE_HEIGHT_M"
+OBSTACLE_HEIGHT_RASTER = "OBSTACLE_HEIGHT_RASTER"
+SNOW_DENSITY = "SNOW_DENSITY"
+CHAINS = "CHAINS"
+WATER = "WATER"
+ICE_BLUE_CM = "ICE_BLUE_CM"
+ICE_SNOW_CM = "ICE_SNOW_CM"
+THAW_DAYS = "THAW_DAYS"
+AIR_TEMP_C = "AIR_TEMP_C"
+DISADVANTAGE = "DISADVANTAGE"
+DISADVANTAGE_FIELD = "DISADVANTAGE_FIELD"
+HOUR = "HOUR"
+CLEARANCE = "CLEARANCE"
+CLEARANCE_WIDTH_FIELD = "CLEARANCE_WIDTH_FIELD"
+CLEARANCE_HEIGHT_FIELD = "CLEARANCE_HEIGHT_FIELD"
+BLOCK_ROWS = "BLOCK_ROWS"
+
+OUTPUT_RESISTANCE = "OUTPUT_RESISTANCE"
+OUTPUT_FRICTION = "OUTPUT_FRICTION"
+OUTPUT_REASON = "OUTPUT_REASON"
+OUTPUT_ROLLING_COEFF = "OUTPUT_ROLLING_COEFF"
+OUTPUT_SINKAGE = "OUTPUT_SINKAGE"
+OUTPUT_SAFE_LOAD = "OUTPUT_SAFE_LOAD"
+OUTPUT_CHAINS = "OUTPUT_CHAINS"
+OUTPUT_DISADVANTAGE = "OUTPUT_DISADVANTAGE"
+
+SNOW_DENSITIES = ("low", "high")
+FLOAT_NODATA = -9999.0
+CHAINS_NODATA = 255
+FORBIDDEN_COEFF = 1.0e9
+"""A coefficient of disadvantage at or above this counts as infinite (forbidden), §3.1.3."""
+_FORBIDDEN_BURN = 1.0e30  # what the temporary layer stores for "forbidden" (float32-safe)
+MOISTURE_MAX_PCT = 1200.0
+
+# (name, constant parameter, raster parameter, label, unit, min, max, default)
+CONDITIONS = (
+    ("moisture_pct", MOISTURE_PCT, MOISTURE_RASTER, "Soil water content", "%", 0.0, MOISTURE_MAX_PCT, None),
+    ("snow_depth_m", SNOW_DEPTH_M, SNOW_DEPTH_RASTER, "Snow depth", "m", 0.0, 20.0, 0.0),
+    ("frost_depth_m", FROST_DEPTH_M, FROST_DEPTH_RASTER, "Frost depth", "m", 0.0, 10.0, 0.0),
+    ("obstacle_m_per_m", OBSTACLE_M_PER_M, OBSTACLE_RASTER, "Obstacles (summed height per metre travelled)",
+     "m/m", 0.0, 10.0, 0.0),
+    ("obstacle_height_m", OBSTACLE_HEIGHT_M, OBSTACLE_HEIGHT_RASTER, "Highest obstacle", "m", 0.0, 50.0, 0.0),
+)
+
+# optional diagnostics: name → (label, dtype, nodata, bands, band descriptions)
+DIAGNOSTICS = {
+    OUTPUT_ROLLING_COEFF: ("Rolling resistance coefficient μ_R (band 1 front, 2 rear)", "float32", FLOAT_NODATA, 2,
+                           ("front axle", "rear axle")),
+    OUTPUT_SINKAGE: ("Sinkage z [m] (band 1 front, 2 rear)", "float32", FLOAT_NODATA, 2,
+                     ("front axle", "rear axle")),
+    OUTPUT_SAFE_LOAD: ("Safe wheel load W_imax [kN] (band 1 front, 2 rear)", "float32", FLOAT_NODATA, 2,
+                       ("front axle", "rear axle")),
+    OUTPUT_CHAINS: ("Tyre chains needed (1 = yes)", "uint8", CHAINS_NODATA, 1, ("chains needed",)),
+    OUTPUT_DISADVANTAGE: ("Coefficient of disadvantage (input of the route's DISADVANTAGE)", "float32",
+                          FLOAT_NODATA, 1, ("coefficient of disadvantage",)),
+}
+
+
+class _UnknownSoilCodes(Exception):
+    pass
+
+
+class CostSurfaceAlgorithm(TerrainMobilityAlgorithm):
+    ALG_ID = "costsurface"
+    GROUP_ID = "terrain"
+    TAGS = "cost surface,friction,resistance,trafficability,soil,snow,frost,ice,no-go,bearing capacity"
+
+    def displayName(self):  # noqa: N802
+        return tr("Cost surface (horizontal resistance)")
+
+    def shortHelpString(self):  # noqa: N802
+        return tr(
+            "<p>Computes the paper's cost surface of a cell (§7.1, horizontal factor (b)) for one machine: "
+            "the direction-independent horizontal resistance <b>F_b = rolling + obstacle + snow</b> (kN), "
+            "the dimensionless <b>friction F_b / F_min</b> (F_min = rolling on a paved road, 0.015·W) and "
+            "the <b>no-go reason</b> code of every cell (bit flags; 0 = passable; several limits add up). "
+            "No-go cells are nodata in the resistance and friction rasters. Slope and lateral inclination "
+            "depend on the direction of travel and are applied by the route algorithm.</p>"
+            "<p><b>Inputs</b> are aligned to the DEM grid with GDAL (nearest for soil codes, bilinear for "
+            "moisture/snow/frost/obstacles; other CRS are reprojected). The DEM must be in a projected CRS "
+            "(metres) unless <i>Reproject a geographic DEM</i> is ticked. Soil comes from a raster of soil "
+            "codes or from polygons with a code field; codes must be in the soil table (soils.csv format). "
+            "Each condition is a constant, or a raster that overrides it; empty moisture means the natural "
+            "moisture of the soil table. Water polygons use the ice rules (§3.2.6) instead of the soil. "
+            "Disadvantage polygons carry a coefficient of disadvantage (§3.1.3; a field or an expression "
+            "that may use <code>@HOUR</code> or <code>\"HOUR\"</code>); an empty value or ≥ 1e9 means "
+            "forbidden; outside the polygons it is 1; where polygons overlap the largest wins. Clearance "
+            "polygons (gates, underpasses) hold the maximum passable width and height (m).</p>"
+            "<p>Optional diagnostics: rolling coefficient, sinkage and safe wheel load (band 1 front "
+            "axle, band 2 rear axle), where tyre chains are needed, and the coefficient of disadvantage "
+            "raster for the route algorithm's DISADVANTAGE input (forbidden = nodata).</p>"
+        ) + machine_help()
+
+    def supportedOutputRasterLayerExtensions(self):  # noqa: N802
+        return ["tif"]
+
+    # ------------------------------------------------------------------ parameters
+    def initAlgorithm(self, config=None):  # noqa: N802
+        adv = QgsProcessingParameterDefinition.FlagAdvanced
+
+        def add(p, advanced=False):
+            if advanced:
+                p.setFlags(p.flags() | adv)
+            self.addParameter(p)
+
+        add(QgsProcessingParameterRasterLayer(DEM, tr("DEM (metres, projected CRS): defines the grid")))
+        add(QgsProcessingParameterBoolean(REPROJECT_DEM, tr("Reproject a geographic DEM to UTM"),
+                                          defaultValue=False), True)
+        add(QgsProcessingParameterRasterLayer(SOIL, tr("Soil code raster"), optional=True))
+        add(QgsProcessingParameterFeatureSource(SOIL_VECTOR, tr("Soil polygons (instead of the raster)"),
+                                                [QgsProcessing.TypeVectorPolygon], optional=True))
+        add(QgsProcessingParameterField(SOIL_FIELD, tr("Soil code field"), parentLayerParameterName=SOIL_VECTOR,
+                                        type=QgsProcessingParameterField.Numeric, optional=True))
+        add(QgsProcessingParameterFile(SOIL_TABLE, tr("Soil table (CSV, soils.csv format; default: shipped)"),
+                                       extension="csv", optional=True))
+        for _name, const, raster, label, unit, lo, hi, default in CONDITIONS:
+            add(QgsProcessingParameterNumber(const, f"{tr(label)} [{unit}]", QgsProcessingParameterNumber.Double,
+                                             defaultValue=default, optional=True, minValue=lo, maxValue=hi),
+                const.startswith("OBSTACLE_HEIGHT"))
+            add(QgsProcessingParameterRasterLayer(raster, tr("{0} raster [{1}] (overrides the value)").format(
+                tr(label), unit), optional=True), const.startswith("OBSTACLE_HEIGHT"))
+        p = QgsProcessingParameterEnum(SNOW_DENSITY, tr("Snow density (eq 3.5 low: 35·h, eq 3.6 high: 60·h)"),
+                                       options=list(SNOW_DENSITIES), defaultValue="low")
+        p.setUsesStaticStrings(True)
+        add(p)
+        add(QgsProcessingParameterBoolean(CHAINS, tr("Tyre chains fitted"), defaultValue=False))
+        add(QgsProcessingParameterFeatureSource(WATER, tr("Water polygons (lakes, rivers): ice rules"),
+                                                [QgsProcessing.TypeVectorPolygon], optional=True))
+        for name, label, default, lo, hi in (
+            (ICE_BLUE_CM, tr("Blue ice thickness [cm]"), 0.0, 0.0, 500.0),
+            (ICE_SNOW_CM, tr("Snow ice thickness [cm]"), 0.0, 0.0, 500.0),
+            (THAW_DAYS, tr("Days with mean temperature above 0 °C"), 0.0, 0.0, 365.0),
+            (AIR_TEMP_C, tr("Air temperature [°C]"), -5.0, -60.0, 50.0),
+        ):
+            add(QgsProcessingParameterNumber(name, label, QgsProcessingParameterNumber.Double, defaultValue=default,
+                                             minValue=lo, maxValue=hi))
+        add(QgsProcessingParameterFeatureSource(DISADVANTAGE, tr("Disadvantage / forbidden polygons"),
+                                                [QgsProcessing.TypeVectorPolygon], optional=True))
+        add(QgsProcessingParameterExpression(
+            DISADVANTAGE_FIELD, tr("Coefficient of disadvantage (field or expression; may use @HOUR)"),
+            parentLayerParameterName=DISADVANTAGE, optional=True))
+        add(QgsProcessingParameterNumber(HOUR, tr("Hour of the day (for the disadvantage expression)"),
+                                         QgsProcessingParameterNumber.Double, defaultValue=12.0, minValue=0.0,
+                                         maxValue=24.0))
+        add(QgsProcessingParameterFeatureSource(CLEARANCE, tr("Clearance polygons (gates, underpasses)"),
+                                                [QgsProcessing.TypeVectorPolygon], optional=True))
+        add(QgsProcessingParameterField(CLEARANCE_WIDTH_FIELD, tr("Maximum passable width field [m]"),
+                                        parentLayerParameterName=CLEARANCE,
+                                        type=QgsProcessingParameterField.Numeric, optional=True))
+        add(QgsProcessingParameterField(CLEARANCE_HEIGHT_FIELD, tr("Maximum passable height field [m]"),
+                                        parentLayerParameterName=CLEARANCE,
+                                        type=QgsProcessingParameterField.Numeric, optional=True))
+        add_machine_parameters(self)
+        add(QgsProcessingParameterNumber(BLOCK_ROWS, tr("Rows per processing block (empty: automatic)"),
+                                         QgsProcessingParameterNumber.Integer, optional=True, minValue=1), True)
+        add(QgsProcessingParameterRasterDestination(OUTPUT_RESISTANCE, tr("Horizontal resistance F_b [kN]")))
+        add(QgsProcessingParameterRasterDestination(OUTPUT_FRICTION, tr("Friction F_b / F_min")))
+        add(QgsProcessingParameterRasterDestination(OUTPUT_REASON, tr("No-go reason codes")))
+        for name, (label, *_rest) in DIAGNOSTICS.items():
+            add(QgsProcessingParameterRasterDestination(name, tr(label), optional=True, createByDefault=False))
+
+    # -------------------------------------------------------------------- checks
+    def check_parameters(self, parameters, context):
+        problems = list(machine_problems(self, parameters, context))
+        has_soil_raster = self.is_set(parameters, SOIL)
+        has_soil_vector = self.is_set(parameters, SOIL_VECTOR)
+        if has_soil_raster == has_soil_vector:
+            problems.append(tr("Give exactly one soil input: SOIL (raster) or SOIL_VECTOR (polygons)."))
+        if has_soil_vector and not self.is_set(parameters, SOIL_FIELD):
+            problems.append(tr("SOIL_FIELD: choose the numeric soil code field of SOIL_VECTOR."))
+        for _name, const, _raster, label, unit, lo, hi, _default in CONDITIONS:
+            if self.is_set(parameters, const):
+                v = self.parameterAsDouble(parameters, const, context)
+                if not (lo <= v <= hi) or math.isnan(v):
+                    problems.append(tr("{0}: {1} must be between {2} and {3} {4}, got {5}.").format(
+                        const, tr(label), lo, hi, unit, v))
+        if self.is_set(parameters, CLEARANCE) and not (
+            self.is_set(parameters, CLEARANCE_WIDTH_FIELD) or self.is_set(parameters, CLEARANCE_HEIGHT_FIELD)
+        ):
+            problems.append(tr("CLEARANCE: choose CLEARANCE_WIDTH_FIELD and/or CLEARANCE_HEIGHT_FIELD."))
+        return problems
+
+    # ------------------------------------------------------------------- running
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        problems = self.check_parameters(parameters, context)
+        if problems:
+            self.fail("\n".join(problems))
+        machine = machine_from_parameters(self, parameters, context)
+        table_path = self.parameterAsFile(parameters, SOIL_TABLE, context) if self.is_set(
+            parameters, SOIL_TABLE) else None
+        try:
+            soils = load_soil_table(table_path or None)
+        except SoilTableError as exc:
+            self.fail(tr("SOIL_TABLE: {0}").format(str(exc)))
+
+        workdir = tempfile.mkdtemp(prefix="costsurface_", dir=QgsProcessingUtils.tempFolder())
+        try:
+            return self._run(parameters, context, feedback, machine, soils, workdir)
+        finally:
+            shutil.rmtree(workdir, ignore_errors=True)
+
+    def _raster_source(self, parameters, name, context) -> str:
+        layer = self.parameterAsRasterLayer(parameters, name, context)
+        if layer is None or not layer.isValid():
+            self.fail(tr("{0}: the raster layer could not be read.").format(name))
+        if layer.providerType() != "gdal":
+            self.fail(tr("{0}: only file rasters (GDAL) are supported, not '{1}'.").format(
+                name, layer.providerType()))
+        return layer.source()
+
+    def _run(self, parameters, context, feedback, machine, soils, workdir):
+        # --- the grid -----------------------------------------------------------
+        dem_layer = self.parameterAsRasterLayer(parameters, DEM, context)
+        dem_path = self._raster_source(parameters, DEM, context)
+        reproject = self.parameterAsBoolean(parameters, REPROJECT_DEM, context)
+        if dem_layer.crs().isGeographic() and reproject:
+            feedback.pushInfo(tr("Reprojecting the geographic DEM to UTM (bilinear)…"))
+            dem_path = rio.reproject_dem(dem_path, workdir=workdir)
+        elif not reproject:
+            self.require_projected(dem_layer, "DEM")
+        try:
+            grid = rio.grid_from_raster(dem_path)
+        except rio.RasterIOError as exc:
+            self.fail(tr("DEM: {0}").format(str(exc)))
+        feedback.pushInfo(tr("Grid: {0} × {1} cells of {2:g} × {3:g} m.").format(
+            grid.xsize, grid.ysize, grid.cell_size_x, grid.cell_size_y))
+
+        # --- align every input to the grid ---------------------------------------
+        inputs = {"dem": dem_path}
+        try:
+            inputs["dem"] = rio.align_raster(dem_path, grid, "bilinear", workdir=workdir)
+            if self.is_set(parameters, SOIL):
+                inputs["soil"] = rio.align_raster(self._raster_source(parameters, SOIL, context), grid, "nearest",
+                                                  workdir=workdir)
+            else:
+                inputs["soil"] = self._rasterize_soil(parameters, context, grid, workdir)
+            feedback.setProgress(3)
+            constants = {}
+            for name, const, raster, label, unit, lo, hi, default in CONDITIONS:
+                if self.is_set(parameters, raster):
+                    src = self._raster_source(parameters, raster, context)
+                    self._check_range(src, raster, tr(label), unit, lo, hi)
+                    inputs[name] = rio.align_raster(src, grid, "bilinear", workdir=workdir)
+                elif self.is_set(parameters, const):
+                    constants[name] = self.parameterAsDouble(parameters, const, context)
+                else:
+                    constants[name] = np.nan if default is None else default
+            if self.is_set(parameters, WATER):
+                path = self._write_polygons(parameters, WATER, context, workdir, lambda f: 1.0)
+                inputs["water"] = rio.rasterize_polygons(path, grid, burn=1, dtype="uint8", workdir=workdir)
+            if self.is_set(parameters, DISADVANTAGE):
+                path = self._write_disadvantage(parameters, context, workdir, feedback)
+                inputs["disadvantage"] = rio.rasterize_polygons(path, grid, field="value", init=1.0,
+                                                                dtype="float32", workdir=workdir)
+            if self.is_set(parameters, CLEARANCE):
+                path = self._write_clearance(parameters, context, workdir, machine, feedback)
+                if path:
+                    inputs["clearance"] = rio.rasterize_polygons(path, grid, burn=1, dtype="uint8",
+                                                                 all_touched=True, workdir=workdir)
+        except rio.RasterIOError as exc:
+            self.fail(str(exc))
+        feedback.setProgress(8)
+        if feedback.isCanceled():
+            self.fail(tr("Canceled: no output written."))
+
+        # --- outputs --------------------------------------------------------------
+        outputs = {
+            OUTPUT_RESISTANCE: rio.OutputSpec(self.parameterAsOutputLayer(parameters, OUTPUT_RESISTANCE, context),
+                                              "float32", FLOAT_NODATA, 1, ("F_b kN",)),
+            OUTPUT_FRICTION: rio.OutputSpec(self.parameterAsOutputLayer(parameters, OUTPUT_FRICTION, context),
+                                            "float32", FLOAT_NODATA, 1, ("F_b / F_min",)),
+            OUTPUT_REASON: rio.OutputSpec(self.parameterAsOutputLayer(parameters, OUTPUT_REASON, context),
+                                          "uint16", None, 1, ("no-go reason bits",)),
+        }
+        for name, (_label, dtype, nodata, bands, desc) in DIAGNOSTICS.items():
+            path = self.parameterAsOutputLayer(parameters, name, context) if self.is_set(parameters, name) else ""
+            if path:
+                outputs[name] = rio.OutputSpec(path, dtype, nodata, bands, desc)
+
+        block_rows = self.parameterAsInt(parameters, BLOCK_ROWS, context) if self.is_set(
+            parameters, BLOCK_ROWS) else None
+        stats = {"codes": np.zeros(1 << 16, dtype=np.int64)}
+        func = make_block_function(machine, soils, constants, self._density(parameters, context),
+                                   self.parameterAsBoolean(parameters, CHAINS, context),
+                                   {n: self.parameterAsDouble(parameters, n, context)
+                                    for n in (ICE_BLUE_CM, ICE_SNOW_CM, THAW_DAYS, AIR_TEMP_C)},
+                                   set(outputs), stats)
+        try:
+            written = rio.process_blocks(inputs, outputs, func, grid, block_rows=block_rows, feedback=feedback,
+                                         progress_range=(8.0, 100.0))
+        except rio.ProcessingCanceled:
+            self.fail(tr("Canceled: no output written."))
+        except _UnknownSoilCodes:
+            unknown = scan_unknown_codes(inputs, grid, soils, block_rows)
+            self.fail(tr("Soil code(s) not in the soil table {0}: {1}. Add them to a copy of soils.csv "
+                         "and give it as SOIL_TABLE.").format(soils.source, ", ".join(map(str, unknown))))
+        except ValueError as exc:
+            self.fail(str(exc))
+
+        # --- report and load ----------------------------------------------------------
+        counts = stats["codes"]
+        total = int(counts.sum())
+        for code in np.nonzero(counts)[0]:
+            feedback.pushInfo(tr("Reason {0} ({1}): {2} cells ({3:.1f} %)").format(
+                int(code), reasons.describe(int(code)), int(counts[code]), 100.0 * counts[code] / max(total, 1)))
+        summary = machine_summary(machine)
+        feedback.pushInfo(tr("F_min (paved road, 0.015·W) = {0:.2f} kN").format(summary["F_MIN_KN"]))
+        present = [int(c) for c in np.nonzero(counts)[0]]
+        self.load_on_completion(context, written[OUTPUT_RESISTANCE], tr("Resistance F_b (kN)"),
+                                OUTPUT_RESISTANCE, style=styling.pseudocolor_style(stats.get("resistance")))
+        self.load_on_completion(context, written[OUTPUT_FRICTION], tr("Friction F_b/F_min"), OUTPUT_FRICTION,
+                                style=styling.pseudocolor_style(stats.get("friction")))
+        self.load_on_completion(context, written[OUTPUT_REASON], tr("No-go reasons"), OUTPUT_REASON,
+                                style=styling.reason_style(present))
+        for name in DIAGNOSTICS:
+            if name in written:
+                style = styling.chains_style() if name == OUTPUT_CHAINS else styling.pseudocolor_style(
+                    stats.get(name))
+                self.load_on_completion(context, written[name], tr(DIAGNOSTICS[name][0]), name, style=style)
+        return dict(written)
+
+    # ------------------------------------------------------------------ helpers
+    def _density(self, parameters, context) -> bool:
+        if not self.is_set(parameters, SNOW_DENSITY):
+            return False
+        return self.parameterAsEnumString(parameters, SNOW_DENSITY, context) == "high"
+
+    def _check_range(self, path, name, label, unit, lo, hi):
+        """Refuse a condition raster with values outside [lo, hi] (GDAL min/max, exact)."""
+        ds = rio._open(path)
+        band = ds.GetRasterBand(1)
+        try:
+            vmin, vmax = band.ComputeRasterMinMax(False)
+        except RuntimeError:
+            return  # all nodata: every cell becomes NODATA
+        if vmin < lo - 1e-9 or vmax > hi + 1e-9:
+            self.fail(tr("{0}: {1} must be between {2} and {3} {4}; the raster has values from {5:g} to {6:g} "
+                         "(set those cells to nodata or fix them).").format(name, label, lo, hi, unit, vmin, vmax))
+
+    def _source(self, parameters, name, context):
+        source = self.parameterAsSource(parameters, name, context)
+        if source is None:
+            self.fail(tr("{0}: the vector layer could not be read.").format(name))
+        if source.featureCount() == 0:
+            self.fail(tr("{0}: the vector layer has no features.").format(name))
+        return source
+
+    def _write_polygons(self, parameters, name, context, workdir, value_of, source=None, order=False):
+        """Copy polygons of ``name`` with a numeric ``value`` = value_of(feature) (None: skip) to a GPKG."""
+        source = source or self._source(parameters, name, context)
+        crs = source.sourceCrs()
+        if not crs.isValid():
+            self.fail(tr("{0}: the vector layer has no valid CRS.").format(name))
+        rows = []
+        for f in source.getFeatures(QgsFeatureRequest()):
+            if not f.hasGeometry():
+                continue
+            value = value_of(f)
+            if value is None:
+                continue
+            rows.append((float(value), f.geometry().asWkb()))
+        if not rows:
+            self.fail(tr("{0}: no polygon with a usable value.").format(name))
+        if order:
+            rows.sort(key=lambda r: r[0])  # burnt in order: the largest value wins where polygons overlap
+        path = rio.temp_path(name.lower(), ".gpkg", workdir)
+        drv = ogr.GetDriverByName("GPKG")
+        ds = drv.CreateDataSource(path)
+        srs = osr.SpatialReference()
+        srs.ImportFromWkt(crs.toWkt(QgsCoordinateReferenceSystem.WKT_PREFERRED_GDAL))
+        lyr = ds.CreateLayer("polygons", srs, ogr.wkbUnknown)
+        lyr.CreateField(ogr.FieldDefn("value", ogr.OFTReal))
+        defn = lyr.GetLayerDefn()
+        lyr.StartTransaction()
+        for value, wkb in rows:
+            feat = ogr.Feature(defn)
+            feat.SetGeometry(ogr.CreateGeometryFromWkb(bytes(wkb)))
+            feat.SetField("value", value)
+            lyr.CreateFeature(feat)
+        lyr.CommitTransaction()
+        ds = None
+        return path
+
+    def _rasterize_soil(self, parameters, context, grid, workdir):
+        source = self._source(parameters, SOIL_VECTOR, context)
+        field = self.parameterAsString(parameters, SOIL_FIELD, context)
+        idx = source.fields().lookupField(field)
+        if idx < 0:
+            self.fail(tr("SOIL_FIELD: SOIL_VECTOR has no field '{0}'.").format(field))
+        bad = []
+
+        def code(f):
+            v = f.attribute(idx)
+            if v is None or v == NULL:
+                return None  # no soil here: NODATA
+            try:
+                return float(v)
+            except (TypeError, ValueError):
+                bad.append(v)
+                return None
+
+        path = self._write_polygons(parameters, SOIL_VECTOR, context, workdir, code, source=source)
+        if bad:
+            self.fail(tr("SOIL_FIELD: non-numeric soil codes: {0}").format(", ".join(map(str, bad[:10]))))
+        return rio.rasterize_polygons(path, grid, field="value", init=FLOAT_NODATA, nodata=FLOAT_NODATA,
+                                      dtype="float32", workdir=workdir)
+
+    def _write_disadvantage(self, parameters, context, workdir, feedback):
+        source = self._source(parameters, DISADVANTAGE, context)
+        text = self.parameterAsExpression(parameters, DISADVANTAGE_FIELD, context) if self.is_set(
+            parameters, DISADVANTAGE_FIELD) else ""
+        hour = self.parameterAsDouble(parameters, HOUR, context)
+        if not text.strip():
+            feedback.pushInfo(tr("DISADVANTAGE without a coefficient: every polygon is forbidden."))
+            return self._write_polygons(parameters, DISADVANTAGE, context, workdir, lambda f: _FORBIDDEN_BURN,
+                                        source=source)
+        expr = QgsExpression(text)
+        if expr.hasParserError():
+            self.fail(tr("DISADVANTAGE_FIELD: {0}").format(expr.parserErrorString()))
+        fields = QgsFields(source.fields())
+        add_hour = fields.lookupField("HOUR") < 0
+        if add_hour:
+            fields.append(QgsField("HOUR", QVariant.Double))
+        ctx = QgsExpressionContext()
+        ctx.appendScope(QgsExpressionContextUtils.globalScope())
+        if context.project() is not None:
+            ctx.appendScope(QgsExpressionContextUtils.projectScope(context.project()))
+        scope = QgsExpressionContextScope()
+        scope.setVariable("HOUR", hour)
+        scope.setVariable("hour", hour)
+        ctx.appendScope(scope)
+        ctx.setFields(fields)
+        expr.prepare(ctx)
+        problems = []
+
+        def coeff(f):
+            g = QgsFeature(fields, f.id())
+            attrs = list(f.attributes())
+            if add_hour:
+                attrs.append(hour)
+            g.setAttributes(attrs)
+            ctx.setFeature(g)
+            v = expr.evaluate(ctx)
+            if expr.hasEvalError():
+                problems.append(f"feature {f.id()}: {expr.evalErrorString()}")
+                return None
+            if v is None or v == NULL or (isinstance(v, str) and not v.strip()):
+                return _FORBIDDEN_BURN  # empty = forbidden (§3.1.3, ∞)
+            try:
+                v = float(v)
+            except (TypeError, ValueError):
+                problems.append(f"feature {f.id()}: {v!r} is not a number")
+                return None
+            if math.isnan(v) or v < 0:
+                problems.append(f"feature {f.id()}: {v} (must be 0 … ∞)")
+                return None
+            return _FORBIDDEN_BURN if v >= FORBIDDEN_COEFF else v
+
+        path = self._write_polygons(parameters, DISADVANTAGE, context, workdir, coeff, source=source, order=True)
+        if problems:
+            self.fail(tr("DISADVANTAGE_FIELD: the coefficient of disadvantage must be a number 0 … ∞ "
+                         "(empty = forbidden): {0}").format("; ".join(problems[:10])))
+        return path
+
+    def _write_clearance(self, parameters, context, workdir, machine, feedback):
+        source = self._source(parameters, CLEARANCE, context)
+        idx = {}
+        for pname in (CLEARANCE_WIDTH_FIELD, CLEARANCE_HEIGHT_FIELD):
+            if self.is_set(parameters, pname):
+                name = self.parameterAsString(parameters, pname, context)
+                i = source.fields().lookupField(name)
+                if i < 0:
+                    self.fail(tr("{0}: CLEARANCE has no field '{1}'.").format(pname, name))
+                idx[pname] = i
+        problems = []
+
+        def limit(f, pname):
+            if pname not in idx:
+                return None
+            v = f.attribute(idx[pname])
+            if v is None or v == NULL:
+                return None
+            try:
+                return float(v)
+            except (TypeError, ValueError):
+                problems.append(f"feature {f.id()}: {v!r}")
+                return None
+
+        def blocked(f):
+            w = limit(f, CLEARANCE_WIDTH_FIELD)
+            h = limit(f, CLEARANCE_HEIGHT_FIELD)
+            too_wide = w is not None and machine.width_m > w
+            too_high = h is not None and machine.height_m > h
+            return 1.0 if (too_wide or too_high) else None
+
+        rows = [f for f in source.getFeatures() if blocked(f)]
+        if problems:
+            self.fail(tr("CLEARANCE: non-numeric width/height: {0}").format("; ".join(problems[:10])))
+        if not rows:
+            feedback.pushInfo(tr("CLEARANCE: the machine ({0:g} m wide, {1:g} m high) fits every passage.").format(
+                machine.width_m, machine.height_m))
+            return None
+        return self._write_polygons(parameters, CLEARANCE, context, workdir, blocked, source=source)
+
+
+# ----------------------------------------------------------------------------- blocks
+
+
+def make_block_function(machine, soils, constants, high_density, chains, ice, wanted, stats):
+    """The per-block function of :func:`raster_io.process_blocks` (pure numpy, no QGIS).
+
+    ``constants``: condition name → value for conditions without a raster; ``ice``: ICE_* /
+    THAW_DAYS / AIR_TEMP_C values; ``wanted``: output names to produce; ``stats`` collects
+    reason-code counts and value ranges for the styling.
+    """
+
+    def func(arrays, masks, win):
+        shape = masks["dem"].shape
+        nodata = masks["dem"].copy()
+        water = arrays["water"].astype(bool) if "water" in arrays else np.zeros(shape, bool)
+        soil = arrays["soil"]
+        soil_missing = masks["soil"]
+        nodata |= soil_missing & ~water
+        cond = {}
+        for name, *_rest in CONDITIONS:
+            if name in arrays:
+                nodata |= masks[name]
+                cond[name] = np.where(masks[name], 0.0, arrays[name])
+                if name != "moisture_pct":
+                    cond[name] = np.maximum(cond[name], 0.0)  # bilinear round-off below 0
+            else:
+                cond[name] = constants[name]
+        if "disadvantage" in arrays:
+            d = arrays["disadvantage"].astype(float)
+            dis = np.where(d >= FORBIDDEN_COEFF, np.inf, d)
+        else:
+            dis = 1.0
+        need_soil = ~nodata & ~water
+        codes = np.where(soil_missing, soils.codes[0], soil)
+        if soils.unknown_codes(codes[need_soil]):
+            raise _UnknownSoilCodes()
+        c = CellConditions(
+            soil_code=codes, moisture_pct=cond["moisture_pct"], snow_depth_m=cond["snow_depth_m"],
+            snow_high_density=high_density, chains=chains, frost_depth_m=cond["frost_depth_m"], water=water,
+            ice_blue_cm=ice[ICE_BLUE_CM], ice_snow_cm=ice[ICE_SNOW_CM], thaw_days=ice[THAW_DAYS],
+            air_temp_c=ice[AIR_TEMP_C], obstacle_m_per_m=cond["obstacle_m_per_m"],
+            obstacle_height_m=cond["obstacle_height_m"], disadvantage=dis, nodata=nodata,
+        )
+        r = horizontal_resistance(machine, c, soils)
+        reason = r.reason.astype(np.uint16)
+        if "clearance" in arrays:
+            reason |= np.where(arrays["clearance"] > 0, reasons.CLEARANCE, 0).astype(np.uint16)
+        go = reason == 0
+        out = {
+            OUTPUT_RESISTANCE: np.where(go & np.isfinite(r.resistance_kn), r.resistance_kn, np.nan),
+            OUTPUT_FRICTION: np.where(go & np.isfinite(r.friction), r.friction, np.nan),
+            OUTPUT_REASON: reason,
+        }
+        if OUTPUT_ROLLING_COEFF in wanted:
+            out[OUTPUT_ROLLING_COEFF] = np.stack([r.rolling_coeff_front, r.rolling_coeff_rear])
+        if OUTPUT_SINKAGE in wanted:
+            out[OUTPUT_SINKAGE] = np.stack([r.sinkage_front_m, r.sinkage_rear_m])
+        if OUTPUT_SAFE_LOAD in wanted:
+            s = np.stack([r.safe_load_front_kn, r.safe_load_rear_kn])
+            out[OUTPUT_SAFE_LOAD] = np.where(np.isfinite(s), s, np.nan)  # water: not limited by soil
+        if OUTPUT_CHAINS in wanted:
+            out[OUTPUT_CHAINS] = np.where(nodata, CHAINS_NODATA, r.chains_needed).astype(np.uint8)
+        if OUTPUT_DISADVANTAGE in wanted:
+            d = np.broadcast_to(r.disadvantage, shape)
+            out[OUTPUT_DISADVANTAGE] = np.where(np.isfinite(d) & ~nodata, d, np.nan)
+        stats["codes"] += np.bincount(reason.ravel(), minlength=1 << 16)
+        for name in (OUTPUT_RESISTANCE, OUTPUT_FRICTION, OUTPUT_DISADVANTAGE, OUTPUT_ROLLING_COEFF,
+                     OUTPUT_SINKAGE, OUTPUT_SAFE_LOAD):
+            if name in out:
+                _update_range(stats, name, out[name])
+        return out
+
+    return func
+
+
+def _update_range(stats, name, arr):
+    finite = arr[np.isfinite(arr)]
+    if finite.size:
+        lo, hi = float(finite.min()), float(finite.max())
+        old = stats.get(name)
+        stats[name] = (min(lo, old[0]), max(hi, old[1])) if old else (lo, hi)
+
+
+def scan_unknown_codes(inputs, grid, soils, block_rows=None):
+    """Every soil code (on land, with data) that is not in the soil table: a read-only pass."""
+    found = set()
+    names = {k: v for k, v in inputs.items() if k in ("dem", "soil", "water")}
+
+    def scan(arrays, masks, win):
+        need = ~masks["dem"] & ~masks["soil"]
+        if "water" in arrays:
+            need &= arrays["water"] == 0
+        found.update(soils.unknown_codes(arrays["soil"][need]))
+        return {}
+
+    rio.process_blocks(names, {}, scan, grid, block_rows=block_rows)
+    return sorted(found)
+

@@ -1,0 +1,116 @@
+"""Renderers of the cost-surface outputs, applied when Processing loads them.
+
+Each function returns a callable ``style(layer)`` for
+:meth:`TerrainMobilityAlgorithm.load_on_completion`:
+
+* :func:`pseudocolor_style` — continuous values (resistance, friction, diagnostics):
+  single-band pseudocolour, green (low) → yellow → red (high); no-go cells are nodata
+  and therefore transparent.
+* :func:`reason_style` — the reason raster: a paletted legend with one class per code
+  present, named from :data:`model.reasons.REASON_LABELS` (a combination lists its
+  reasons, e.g. "snow too deep, forbidden area"); passable (0) is transparent.
+* :func:`chains_style` — 0/1 raster of where tyre chains are needed.
+"""
+
+from __future__ import annotations
+
+from qgis.core import (
+    QgsColorRampShader,
+    QgsGradientColorRamp,
+    QgsPalettedRasterRenderer,
+    QgsRasterBandStats,
+    QgsRasterShader,
+    QgsSingleBandPseudoColorRenderer,
+)
+from qgis.PyQt.QtGui import QColor
+
+from ..i18n_support import tr
+from ..model import reasons
+
+BIT_COLOURS = {
+    reasons.NODATA: "#9e9e9e",
+    reasons.BEARING_CAPACITY: "#8c510a",
+    reasons.SNOW_DEPTH: "#4fa3e0",
+    reasons.OBSTACLE: "#6a3d9a",
+    reasons.POWER: "#e31a1c",
+    reasons.FORBIDDEN: "#000000",
+    reasons.ICE: "#1f78b4",
+    reasons.SINKAGE: "#d95f02",
+    reasons.CLEARANCE: "#ff7f00",
+}
+SEVERAL_COLOUR = "#b2182b"
+
+
+def _ramp():
+    ramp = QgsGradientColorRamp(QColor("#1a9850"), QColor("#d73027"))
+    from qgis.core import QgsGradientStop
+
+    ramp.setStops([QgsGradientStop(0.5, QColor("#fee08b"))])
+    return ramp
+
+
+def pseudocolor_renderer(provider, band, vmin, vmax):
+    """A pseudocolour renderer over [vmin, vmax] (interpolated, 5 classes of the legend)."""
+    if vmin is None or vmax is None or not vmax > vmin:
+        vmax = (vmin or 0.0) + 1.0
+    fcn = QgsColorRampShader(vmin, vmax, _ramp(), QgsColorRampShader.Interpolated)
+    fcn.classifyColorRamp(5, band, provider.extent(), provider)
+    shader = QgsRasterShader()
+    shader.setRasterShaderFunction(fcn)
+    renderer = QgsSingleBandPseudoColorRenderer(provider, band, shader)
+    renderer.setClassificationMin(vmin)
+    renderer.setClassificationMax(vmax)
+    return renderer
+
+
+def pseudocolor_style(value_range=None, band=1):
+    """Style callable: pseudocolour over ``value_range`` (min, max) or the band's statistics."""
+
+    def style(layer):
+        provider = layer.dataProvider()
+        if value_range:
+            vmin, vmax = value_range
+        else:
+            stats = provider.bandStatistics(band, QgsRasterBandStats.Min | QgsRasterBandStats.Max)
+            vmin, vmax = stats.minimumValue, stats.maximumValue
+        layer.setRenderer(pseudocolor_renderer(provider, band, vmin, vmax))
+
+    return style
+
+
+def reason_classes(codes):
+    """Paletted classes (value, colour, label) of the reason codes present (0 = passable, transparent)."""
+    classes = []
+    for code in sorted(set(int(c) for c in codes)):
+        if code == reasons.GO:
+            colour = QColor(0, 0, 0, 0)
+            label = tr(reasons.REASON_LABELS[reasons.GO])
+        else:
+            bits = [b for b in reasons.REASON_LABELS if b and code & b]
+            colour = QColor(BIT_COLOURS.get(bits[0], SEVERAL_COLOUR) if len(bits) == 1 else SEVERAL_COLOUR)
+            label = ", ".join(tr(reasons.REASON_LABELS[b]) for b in bits)
+            if len(bits) > 1:
+                label = tr("several limits: {0}").format(label)
+        classes.append(QgsPalettedRasterRenderer.Class(code, colour, f"{code}: {label}"))
+    return classes
+
+
+def reason_style(codes_present):
+    """Style callable: categorised legend of the reason codes present (every single bit if none given)."""
+    codes = list(codes_present) if codes_present else [0] + [b for b in reasons.REASON_LABELS if b]
+
+    def style(layer):
+        layer.setRenderer(QgsPalettedRasterRenderer(layer.dataProvider(), 1, reason_classes(codes)))
+
+    return style
+
+
+def chains_style():
+    def style(layer):
+        classes = [
+            QgsPalettedRasterRenderer.Class(0, QColor(0, 0, 0, 0), tr("no chains needed")),
+            QgsPalettedRasterRenderer.Class(1, QColor("#4fa3e0"), tr("tyre chains needed")),
+        ]
+        layer.setRenderer(QgsPalettedRasterRenderer(layer.dataProvider(), 1, classes))
+
+    return style
