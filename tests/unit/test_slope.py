@@ -11,7 +11,6 @@ from terrain_mobility.model.slope import (
 )
 
 
-
 @pytest.mark.parametrize(
     "alpha, mu",
     [
@@ -52,5 +51,6 @@ def test_lateral_inclination():
     assert lateral_inclination_deg(0.1, 0.0, 0.0, 1.0) == pytest.approx(5.7105931)
     assert lateral_inclination_deg(0.1, 0.0, 1.0, 0.0) == pytest.approx(0.0)
     # diagonal move (1, 1): |0.1·(−1)| / √2 = 0.0707107 → 4.0446°
-    assert lateral_inclination_deg(0.1, 0.0, 1.0, 1.0) == pytest.approx(np.degrees(np.arctan(0.1 / np.sqrt(2))))
+    expected = np.degrees(np.arctan(0.1 / np.sqrt(2)))
+    assert lateral_inclination_deg(0.1, 0.0, 1.0, 1.0) == pytest.approx(expected)
     assert lateral_ok(8.5) and not lateral_ok(8.51)
