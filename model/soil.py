@@ -108,10 +108,10 @@ class SoilTable:
 
     def unknown_codes(self, codes) -> List[int]:
         """Sorted list of the distinct codes of ``codes`` that are not in the table."""
-        c = np.unique(np.asarray(codes))
+        c = np.asarray(codes)
         if c.size == 0:
             return []
-        missing = c[self.index(c) < 0]
+        missing = np.unique(c[self.index(c) < 0])  # sort only the (few) unknown codes
         return [int(x) for x in missing]
 
     def lookup(self, codes, column: str, fill: float = np.nan) -> np.ndarray:

@@ -1,0 +1,107 @@
+"""Time each terrain/weather sub-model and horizontal_resistance on a 1000×1000 block.
+
+Run:  .venv/bin/python bench/bench_submodels.py
+Prints a markdown table (median of 5 runs) and writes it to docs/benchmarks-submodels.md.
+No asserts: speed is measured here, not tested.
+"""
+
+from __future__ import annotations
+
+import platform
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+PKG = ROOT / "build" / "pkg"
+PKG.mkdir(parents=True, exist_ok=True)
+if not (PKG / "terrain_mobility").exists():
+    (PKG / "terrain_mobility").symlink_to(ROOT, target_is_directory=True)
+sys.path.insert(0, str(PKG))
+
+from terrain_mobility.model import frost, ice, obstacle, rolling, slope, snow, soil, weather  # noqa: E402
+from terrain_mobility.model.machine import Machine  # noqa: E402
+from terrain_mobility.model.terrain import CellConditions, horizontal_resistance  # noqa: E402
+
+N = 1000
+REPEATS = 5
+
+
+def median_s(fn):
+    times = []
+    for _ in range(REPEATS):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def main():
+    rng = np.random.default_rng(1)
+    shape = (N, N)
+    table = soil.load_soil_table()
+    codes = rng.integers(1, 18, size=shape)
+    alpha = rng.uniform(-30, 30, shape)
+    snow_m = rng.uniform(0, 0.8, shape)
+    frost_m = rng.uniform(0, 0.5, shape)
+    moisture = rng.uniform(0, 120, shape)
+    e_kpa = table.lookup(codes, "youngs_modulus_kpa")
+    ll = table.lookup(codes, "liquid_limit_pct")
+    k = table.lookup(codes, "stefan_k")
+    ice_cm = rng.uniform(0, 150, shape)
+    temps = rng.uniform(-20, 5, 10)
+    r, q, b, d_m = 0.2682, 133.28, 0.71, 0.0281
+    cond = CellConditions(
+        soil_code=codes,
+        moisture_pct=moisture,
+        snow_depth_m=snow_m,
+        frost_depth_m=frost_m,
+        water=rng.random(shape) < 0.05,
+        ice_blue_cm=ice_cm,
+        obstacle_m_per_m=rng.uniform(0, 0.2, shape),
+        obstacle_height_m=rng.uniform(0, 0.8, shape),
+        disadvantage=rng.uniform(0.5, 3, shape),
+    )
+    machine = Machine()
+    cases = [
+        ("soil table lookup (all columns)", lambda: table.arrays(codes)),
+        ("slope μ_G, table 3.1", lambda: slope.slope_resistance_coeff(alpha)),
+        ("lateral inclination", lambda: slope.lateral_inclination_deg(alpha / 100, alpha / 200, 1.0, 1.0)),
+        ("obstacle F_O, eq 3.4", lambda: obstacle.obstacle_resistance_kn(snow_m, 301.36)),
+        ("snow F_S + chains + limit, eq 3.5-3.6", lambda: (
+            snow.snow_resistance_kn(snow_m), snow.chains_needed(snow_m, 1.31),
+            snow.snow_passable(snow_m, 1.31))),
+        ("moisture τ, eq 3.21", lambda: soil.moisture_shear_strength_kpa(25.0, q, moisture, ll)),
+        ("N_γ, eq 3.12", lambda: soil.n_gamma(alpha + 30)),
+        ("safe wheel load, eq 3.10", lambda: soil.safe_wheel_load_kn(r, moisture, 5.4, 17.0, 80.0)),
+        ("frozen safe load, eq 3.22-3.23", lambda: frost.frozen_safe_wheel_load_kn(
+            r, 0.318, 0.71, frost_m, 1.0, 10.0)),
+        ("sinkage + μ_R, eq 3.19/2.7/3.18", lambda: rolling.rolling_coeff(
+            rolling.sinkage_m(q, b, e_kpa), 0.655, d_m)),
+        ("ice allowed mass, table 3.7", lambda: ice.ice_allowed_mass_t(ice_cm, 10.0, 2.0, 1.0)),
+        ("Stefan frost depth, eq 6.1-6.2", lambda: weather.stefan_frost_depth_cm(
+            weather.modified_cold_content_ch(20000.0, snow_m * 100), k)),
+        ("season arrays, 10 days", lambda: weather.season_arrays(temps, k)),
+        ("horizontal_resistance (all)", lambda: horizontal_resistance(machine, cond, table)),
+    ]  # fmt: skip
+    rows = [(name, median_s(fn)) for name, fn in cases]
+    lines = [
+        f"Sub-model timings on a {N}×{N} block (median of {REPEATS}; float64; "
+        f"numpy {np.__version__}, Python {platform.python_version()}, {platform.machine()}).",
+        "",
+        "| sub-model | time (ms) |",
+        "|---|---:|",
+    ]
+    lines += [f"| {name} | {t * 1000:.1f} |" for name, t in rows]
+    text = "\n".join(lines) + "\n"
+    print(text)
+    out = ROOT / "docs" / "benchmarks-submodels.md"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text("# Benchmarks: terrain and weather sub-models\n\n" + text, encoding="utf-8")
+
+
+if __name__ == "__main__":
+    main()
