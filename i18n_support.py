@@ -18,7 +18,18 @@ def tr(text: str) -> str:
     return QCoreApplication.translate(CONTEXT, text)
 
 
+def tr_noop(text: str) -> str:
+    """Mark a literal for translation without translating it now (Qt's QT_TR_NOOP).
+
+    For labels kept in tables and translated later with ``tr(label)``: the extractor
+    (scripts/i18n.py) collects the literal argument of ``tr_noop("...")``.
+    """
+    return text
+
+
 def current_locale() -> str:
+    """The locale to translate to: ``TERRAIN_MOBILITY_LOCALE``, else the QGIS user locale
+    (``locale/userLocale`` when set), else the system locale (e.g. ``LANG=fi_FI.UTF-8``)."""
     env = os.environ.get("TERRAIN_MOBILITY_LOCALE")
     if env:
         return env
@@ -45,3 +56,14 @@ def install_translator(locale: str = None):
 def remove_translators():
     while _installed:
         QCoreApplication.removeTranslator(_installed.pop())
+
+
+def reinstall_translator(locale: str = None):
+    """Replace the plugin's translator by the one for ``locale`` (tests, locale switches).
+
+    Strings built when an algorithm instance is created (parameter labels) follow the new
+    locale for instances created afterwards (``alg.create()``); names and help are
+    translated on each call.
+    """
+    remove_translators()
+    return install_translator(locale)
