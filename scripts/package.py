@@ -1,0 +1,204 @@
+#!/usr/bin/env python3
+"""Build the installable plugin zip and validate metadata.txt for the QGIS plugin repository.
+
+    python3 scripts/package.py                  # dist/terrain_mobility-<version>.zip
+    python3 scripts/package.py --output-dir D   # somewhere else
+    python3 scripts/package.py --check          # validate metadata.txt only
+
+The zip holds one folder, ``terrain_mobility/`` (the repository root is the plugin folder),
+with the code, resources, compiled translations (``i18n/*.qm``, rebuilt here with lrelease
+when it is installed), the user guide (``docs/*.md``), ``metadata.txt`` and ``LICENSE`` —
+and nothing of the development tree: no tests, scripts, benchmarks, caches, venv, build or
+demo output, no ``.ts`` sources.  Only the standard library is used, so CI can call it with
+any Python 3.
+"""
+
+from __future__ import annotations
+
+import argparse
+import configparser
+import os
+import py_compile
+import re
+import sys
+import tempfile
+import zipfile
+from pathlib import Path
+from typing import Dict, List, Tuple
+
+ROOT = Path(__file__).resolve().parents[1]
+PLUGIN_DIR = "terrain_mobility"
+
+# Metadata fields the QGIS plugin repository requires, and those it recommends.
+REQUIRED_FIELDS = ("name", "qgisMinimumVersion", "description", "about", "version", "author", "email",
+                   "repository")
+RECOMMENDED_FIELDS = ("tracker", "homepage", "tags", "category", "icon", "changelog")
+
+# Top-level entries of the repository that are development-only.
+EXCLUDED_TOP = {"tests", "scripts", "bench", "build", "dist", "demo_output", ".venv", ".git", ".ci",
+                "Makefile", "ruff.toml", "pytest.ini", "requirements-dev.txt"}
+# Anywhere in the tree.
+EXCLUDED_DIRS = {"__pycache__", ".pytest_cache", ".ruff_cache", ".hypothesis", ".qgis-settings"}
+# Relative folders left out (the screenshots are for the online docs; the zip stays small).
+EXCLUDED_PATHS = {"docs/img"}
+EXCLUDED_SUFFIXES = (".pyc", ".pyo", ".ts", ".tmp", ".aux.xml", ".orig", ".rej", "~", ".swp")
+# A fixed timestamp makes the zip byte-identical for the same files.
+ZIP_DATE = (2020, 1, 1, 0, 0, 0)
+
+
+# --- metadata ------------------------------------------------------------------------------------
+def read_metadata(path: Path = ROOT / "metadata.txt") -> Dict[str, str]:
+    parser = configparser.ConfigParser(interpolation=None)
+    parser.optionxform = str  # keys are case-sensitive (qgisMinimumVersion)
+    parser.read(path, encoding="utf-8")
+    if not parser.has_section("general"):
+        raise SystemExit(f"{path}: no [general] section")
+    return dict(parser.items("general"))
+
+
+def validate_metadata(meta: Dict[str, str], root: Path = ROOT) -> Tuple[List[str], List[str]]:
+    """(errors, warnings) against the plugin repository's rules."""
+    errors, warnings = [], []
+    for key in REQUIRED_FIELDS:
+        if not meta.get(key, "").strip():
+            errors.append(f"metadata.txt: required field '{key}' is missing or empty")
+    for key in RECOMMENDED_FIELDS:
+        if not meta.get(key, "").strip():
+            warnings.append(f"metadata.txt: recommended field '{key}' is missing")
+    version = meta.get("version", "")
+    if version and not re.fullmatch(r"\d+(\.\d+){1,3}([-.]?(alpha|beta|rc)\d*)?", version):
+        errors.append(f"metadata.txt: version '{version}' is not like 1.2.3")
+    for key in ("qgisMinimumVersion", "qgisMaximumVersion"):
+        value = meta.get(key, "")
+        if value and not re.fullmatch(r"\d+\.\d+(\.\d+)?", value):
+            errors.append(f"metadata.txt: {key} '{value}' is not like 3.22")
+    email = meta.get("email", "")
+    if email and not re.fullmatch(r"[^@\s]+@[^@\s]+\.[^@\s]+", email):
+        errors.append(f"metadata.txt: email '{email}' is not an address")
+    for key in ("repository", "tracker", "homepage"):
+        value = meta.get(key, "")
+        if value and not re.match(r"https?://", value):
+            errors.append(f"metadata.txt: {key} must be an http(s) URL, got '{value}'")
+    icon = meta.get("icon", "")
+    if icon and not (root / icon).is_file():
+        errors.append(f"metadata.txt: icon '{icon}' does not exist")
+    for key in ("experimental", "deprecated", "server"):
+        value = meta.get(key, "")
+        if value and value.lower() not in ("true", "false"):
+            errors.append(f"metadata.txt: {key} must be True or False, got '{value}'")
+    if meta.get("description", "") and len(meta["description"]) > 300:
+        warnings.append("metadata.txt: description is long; the repository shows it as a one-liner")
+    if not (root / "LICENSE").is_file():
+        errors.append("LICENSE is missing (the plugin repository requires a licence file)")
+    return errors, warnings
+
+
+# --- contents ------------------------------------------------------------------------------------
+def plugin_files(root: Path = ROOT) -> List[Path]:
+    """Files that go into the zip, relative to the repository root, sorted."""
+    out = []
+    for dirpath, dirnames, filenames in os.walk(root):
+        rel_dir = Path(dirpath).relative_to(root)
+        top_level = rel_dir == Path(".")
+        dirnames[:] = sorted(
+            d for d in dirnames
+            if not d.startswith(".") and d not in EXCLUDED_DIRS and not (top_level and d in EXCLUDED_TOP)
+            and (rel_dir / d).as_posix() not in EXCLUDED_PATHS
+            and not os.path.islink(os.path.join(dirpath, d))
+        )
+        for name in sorted(filenames):
+            if name.startswith(".") or name.endswith(EXCLUDED_SUFFIXES):
+                continue
+            if top_level and name in EXCLUDED_TOP:
+                continue
+            if os.path.islink(os.path.join(dirpath, name)):
+                continue
+            out.append(rel_dir / name)
+    return sorted(out, key=lambda p: p.as_posix())
+
+
+def compile_translations() -> None:
+    """Rebuild every i18n/*.qm from its .ts when lrelease is available."""
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import i18n  # noqa: E402 (scripts/i18n.py)
+
+    for ts in sorted((ROOT / "i18n").glob("terrain_mobility_*.ts")):
+        lang = ts.stem.rsplit("_", 1)[1]
+        try:
+            i18n.find_lrelease()
+        except SystemExit:
+            if not i18n.qm_path(lang).exists():
+                raise
+            print(f"note: lrelease not found, using the committed {i18n.qm_path(lang).name}")
+            continue
+        i18n.release(lang)
+
+
+def check_files(files: List[Path]) -> List[str]:
+    errors = []
+    names = {p.as_posix() for p in files}
+    for needed in ("__init__.py", "metadata.txt", "LICENSE", "plugin.py", "provider.py"):
+        if needed not in names:
+            errors.append(f"{needed} would be missing from the zip")
+    ts_langs = {p.stem.rsplit("_", 1)[1] for p in (ROOT / "i18n").glob("terrain_mobility_*.ts")}
+    for lang in sorted(ts_langs):
+        if f"i18n/terrain_mobility_{lang}.qm" not in names:
+            errors.append(f"i18n/terrain_mobility_{lang}.qm is missing: run make translations")
+    with tempfile.TemporaryDirectory() as tmp:
+        for p in files:
+            if p.suffix == ".py":
+                try:
+                    py_compile.compile(str(ROOT / p), cfile=os.path.join(tmp, "x.pyc"), doraise=True)
+                except py_compile.PyCompileError as exc:
+                    errors.append(f"{p}: does not compile: {exc.msg}")
+    return errors
+
+
+def build_zip(output_dir: Path, version: str, files: List[Path]) -> Path:
+    output_dir.mkdir(parents=True, exist_ok=True)
+    target = output_dir / f"{PLUGIN_DIR}-{version}.zip"
+    tmp = target.with_suffix(".zip.tmp")
+    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as zf:
+        for rel in files:
+            info = zipfile.ZipInfo(f"{PLUGIN_DIR}/{rel.as_posix()}", date_time=ZIP_DATE)
+            info.compress_type = zipfile.ZIP_DEFLATED
+            info.external_attr = 0o644 << 16
+            zf.writestr(info, (ROOT / rel).read_bytes())
+    os.replace(tmp, target)
+    return target
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--output-dir", type=Path, default=ROOT / "dist")
+    ap.add_argument("--check", action="store_true", help="validate metadata.txt only")
+    ap.add_argument("--no-translations", action="store_true", help="do not rebuild the .qm files")
+    args = ap.parse_args(argv)
+
+    meta = read_metadata()
+    errors, warnings = validate_metadata(meta)
+    for w in warnings:
+        print("warning:", w)
+    if errors:
+        for e in errors:
+            print("error:", e)
+        return 1
+    print(f"metadata.txt: {meta['name']} {meta['version']} (QGIS ≥ {meta['qgisMinimumVersion']}): valid")
+    if args.check:
+        return 0
+    if not args.no_translations:
+        compile_translations()
+    files = plugin_files()
+    errors = check_files(files)
+    if errors:
+        for e in errors:
+            print("error:", e)
+        return 1
+    target = build_zip(args.output_dir, meta["version"], files)
+    size_kb = target.stat().st_size / 1024
+    print(f"{target}: {len(files)} files, {size_kb:.0f} kB")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
