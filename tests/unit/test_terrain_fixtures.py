@@ -1,0 +1,45 @@
+"""horizontal_resistance reproduces the reference results stored in tests/unit/data/terrain_*.npz.
+
+The fixtures were written by the original, straightforward implementation (commit db3a667,
+tests/unit/data/make_terrain_fixtures.py) on seeded random 40×40 blocks covering every
+branch: water with/without enough ice, +4 °C stop, frozen/unfrozen (and frost exactly at
+the 5 cm threshold), every soil kind, NaN moisture/snow/frost/ice/obstacles, snow beyond
+the 30 %/50 % limits with and without chains, forbidden and NaN disadvantage, nodata,
+float codes with NaN, scalar and broadcast inputs, a user soil table (frictional soil with
+cohesion, φ outside 20-40°, no liquid limit, SINKAGE) and parameter overrides.  Any
+speed-up of the model must keep these numbers (rtol 1e-9) and reason codes (exactly).
+"""
+
+from dataclasses import fields
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from terrain_mobility.model.terrain import CellConditions, ResistanceResult, horizontal_resistance
+
+from .data.make_terrain_fixtures import CASES, build
+
+DATA = Path(__file__).resolve().parent / "data"
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_reproduces_reference_fixture(name, tmp_path):
+    f = np.load(DATA / f"terrain_{name}.npz")
+    machine, soils, params = build(str(f["machine"]), str(f["soils_csv"]), str(f["params"]), tmp_path)
+    cond = {}
+    for fld in fields(CellConditions):
+        v = f[f"in_{fld.name}"]
+        cond[fld.name] = v.item() if v.ndim == 0 else v
+    r = horizontal_resistance(machine, CellConditions(**cond), soils, params)
+    for fld in fields(ResistanceResult):
+        got, want = np.asarray(getattr(r, fld.name)), f[f"out_{fld.name}"]
+        assert got.shape == want.shape, fld.name
+        assert got.dtype == want.dtype, fld.name
+        if want.dtype.kind in "biu":
+            np.testing.assert_array_equal(got, want, err_msg=fld.name)
+        else:
+            # same inf/NaN positions, finite values within 1e-9 relative
+            np.testing.assert_array_equal(np.isnan(got), np.isnan(want), err_msg=fld.name)
+            np.testing.assert_array_equal(np.isposinf(got), np.isposinf(want), err_msg=fld.name)
+            np.testing.assert_allclose(got, want, rtol=1e-9, atol=0, err_msg=fld.name)
