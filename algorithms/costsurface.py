@@ -411,8 +411,11 @@ class CostSurfaceAlgorithm(TerrainMobilityAlgorithm):
             self.fail(tr("{0}: the vector layer has no features.").format(name))
         return source
 
-    def _write_polygons(self, parameters, name, context, workdir, value_of, source=None, order=False):
-        """Copy polygons of ``name`` with a numeric ``value`` = value_of(feature) (None: skip) to a GPKG."""
+    def _write_polygons(self, parameters, name, context, workdir, value_of, source=None, order=False,
+                        problems=None, problem_message="{0}"):
+        """Copy polygons of ``name`` with a numeric ``value`` = value_of(feature) (None: skip) to a GPKG.
+
+        ``value_of`` may append to ``problems``; if it did, fail with ``problem_message``."""
         source = source or self._source(parameters, name, context)
         crs = source.sourceCrs()
         if not crs.isValid():
@@ -425,6 +428,8 @@ class CostSurfaceAlgorithm(TerrainMobilityAlgorithm):
             if value is None:
                 continue
             rows.append((float(value), f.geometry().asWkb()))
+        if problems:
+            self.fail(problem_message.format("; ".join(str(p) for p in problems[:10])))
         if not rows:
             self.fail(tr("{0}: no polygon with a usable value.").format(name))
         if order:
@@ -465,9 +470,8 @@ class CostSurfaceAlgorithm(TerrainMobilityAlgorithm):
                 bad.append(v)
                 return None
 
-        path = self._write_polygons(parameters, SOIL_VECTOR, context, workdir, code, source=source)
-        if bad:
-            self.fail(tr("SOIL_FIELD: non-numeric soil codes: {0}").format(", ".join(map(str, bad[:10]))))
+        path = self._write_polygons(parameters, SOIL_VECTOR, context, workdir, code, source=source, problems=bad,
+                                    problem_message=tr("SOIL_FIELD: non-numeric soil codes: {0}"))
         return rio.rasterize_polygons(path, grid, field="value", init=FLOAT_NODATA, nodata=FLOAT_NODATA,
                                       dtype="float32", workdir=workdir)
 
@@ -522,11 +526,10 @@ class CostSurfaceAlgorithm(TerrainMobilityAlgorithm):
                 return None
             return _FORBIDDEN_BURN if v >= FORBIDDEN_COEFF else v
 
-        path = self._write_polygons(parameters, DISADVANTAGE, context, workdir, coeff, source=source, order=True)
-        if problems:
-            self.fail(tr("DISADVANTAGE_FIELD: the coefficient of disadvantage must be a number 0 … ∞ "
-                         "(empty = forbidden): {0}").format("; ".join(problems[:10])))
-        return path
+        return self._write_polygons(
+            parameters, DISADVANTAGE, context, workdir, coeff, source=source, order=True, problems=problems,
+            problem_message=tr("DISADVANTAGE_FIELD: the coefficient of disadvantage must be a number 0 … ∞ "
+                               "(empty = forbidden): {0}"))
 
     def _write_clearance(self, parameters, context, workdir, machine, feedback):
         source = self._source(parameters, CLEARANCE, context)
