@@ -1,9 +1,11 @@
 """Processing algorithms of the provider.  Append new algorithm classes to ALGORITHMS."""
 
 from .costsurface import CostSurfaceAlgorithm
+from .frostdepth import FrostDepthAlgorithm
 from .machinereport import MachineReportAlgorithm
 
 ALGORITHMS = [
     MachineReportAlgorithm,
     CostSurfaceAlgorithm,
+    FrostDepthAlgorithm,
 ]

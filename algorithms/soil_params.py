@@ -1,0 +1,192 @@
+"""The soil parameter block, shared by algorithms that need soil classes on a grid.
+
+Same names and types as the cost surface: ``SOIL`` (code raster) or ``SOIL_VECTOR``
+(polygons) + ``SOIL_FIELD`` (numeric code field), and ``SOIL_TABLE`` (CSV in the
+``soils.csv`` format; default: the shipped table).
+
+Functions:
+
+* :func:`add_soil_parameters` — add the four parameters (call from ``initAlgorithm``);
+* :func:`soil_problems` — for ``check_parameters``;
+* :func:`soil_table_from_parameters` — the validated :class:`~model.soil.SoilTable`;
+* :func:`soil_grid` — a grid for algorithms without a DEM: the soil raster's own grid,
+  or (polygons) a ``grid_raster``'s grid, or the polygons' extent at ``cell_size``;
+* :func:`soil_codes_on_grid` — path of a float32 raster of soil codes on a grid
+  (nodata :data:`SOIL_NODATA` outside polygons / where the raster has no data).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import List, Optional
+
+from osgeo import ogr, osr
+from qgis.core import (
+    NULL,
+    QgsCoordinateReferenceSystem,
+    QgsFeatureRequest,
+    QgsProcessing,
+    QgsProcessingParameterFeatureSource,
+    QgsProcessingParameterField,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterRasterLayer,
+)
+
+from ..i18n_support import tr
+from ..model.soil import SoilTable, SoilTableError, load_soil_table
+from . import raster_io as rio
+
+SOIL = "SOIL"
+SOIL_VECTOR = "SOIL_VECTOR"
+SOIL_FIELD = "SOIL_FIELD"
+SOIL_TABLE = "SOIL_TABLE"
+SOIL_NODATA = -9999.0
+
+
+def add_soil_parameters(alg, vector: bool = True) -> None:
+    """Add SOIL, SOIL_VECTOR, SOIL_FIELD (if ``vector``) and SOIL_TABLE to ``alg``."""
+    alg.addParameter(QgsProcessingParameterRasterLayer(SOIL, tr("Soil code raster"), optional=True))
+    if vector:
+        alg.addParameter(QgsProcessingParameterFeatureSource(
+            SOIL_VECTOR, tr("Soil polygons (instead of the raster)"), [QgsProcessing.TypeVectorPolygon],
+            optional=True))
+        alg.addParameter(QgsProcessingParameterField(
+            SOIL_FIELD, tr("Soil code field"), parentLayerParameterName=SOIL_VECTOR,
+            type=QgsProcessingParameterField.Numeric, optional=True))
+    alg.addParameter(QgsProcessingParameterFile(
+        SOIL_TABLE, tr("Soil table (CSV, soils.csv format; default: shipped)"), extension="csv", optional=True))
+
+
+def soil_problems(alg, parameters, context) -> List[str]:
+    """Exactly one soil input; a field with polygons; a readable soil table."""
+    problems = []
+    has_raster = alg.is_set(parameters, SOIL)
+    has_vector = alg.is_set(parameters, SOIL_VECTOR)
+    if has_raster == has_vector:
+        problems.append(tr("Give exactly one soil input: SOIL (raster) or SOIL_VECTOR (polygons)."))
+    if has_vector and not alg.is_set(parameters, SOIL_FIELD):
+        problems.append(tr("SOIL_FIELD: choose the numeric soil code field of SOIL_VECTOR."))
+    try:
+        soil_table_from_parameters(alg, parameters, context)
+    except Exception as exc:  # noqa: BLE001 - reported as a parameter problem
+        problems.append(str(exc))
+    return problems
+
+
+def soil_table_from_parameters(alg, parameters, context) -> SoilTable:
+    """The soil table the user chose (or the shipped one); fails naming SOIL_TABLE."""
+    path = alg.parameterAsFile(parameters, SOIL_TABLE, context) if alg.is_set(parameters, SOIL_TABLE) else None
+    try:
+        return load_soil_table(path or None)
+    except SoilTableError as exc:
+        alg.fail(tr("SOIL_TABLE: {0}").format(str(exc)))
+
+
+def raster_source(alg, parameters, name, context) -> str:
+    """The file path of a GDAL raster parameter; fails naming the parameter otherwise."""
+    layer = alg.parameterAsRasterLayer(parameters, name, context)
+    if layer is None or not layer.isValid():
+        alg.fail(tr("{0}: the raster layer could not be read.").format(name))
+    if layer.providerType() != "gdal":
+        alg.fail(tr("{0}: only file rasters (GDAL) are supported, not '{1}'.").format(name, layer.providerType()))
+    return layer.source()
+
+
+def soil_grid(alg, parameters, context, grid_raster: Optional[str] = None, cell_size: float = 10.0) -> rio.GridSpec:
+    """The grid of an algorithm without a DEM.
+
+    The soil raster's grid; with polygons, the grid of the raster parameter named
+    ``grid_raster`` when it is set, else the polygons' extent snapped outwards to
+    ``cell_size`` (m) in the polygons' CRS.  Geographic CRSs are refused.
+    """
+    if alg.is_set(parameters, SOIL):
+        alg.require_projected(alg.parameterAsRasterLayer(parameters, SOIL, context), SOIL)
+        try:
+            return rio.grid_from_raster(raster_source(alg, parameters, SOIL, context))
+        except rio.RasterIOError as exc:
+            alg.fail(tr("SOIL: {0}").format(str(exc)))
+    if grid_raster and alg.is_set(parameters, grid_raster):
+        alg.require_projected(alg.parameterAsRasterLayer(parameters, grid_raster, context), grid_raster)
+        try:
+            return rio.grid_from_raster(raster_source(alg, parameters, grid_raster, context))
+        except rio.RasterIOError as exc:
+            alg.fail(tr("{0}: {1}").format(grid_raster, str(exc)))
+    source = alg.parameterAsSource(parameters, SOIL_VECTOR, context)
+    if source is None:
+        alg.fail(tr("SOIL_VECTOR: the vector layer could not be read."))
+    crs = source.sourceCrs()
+    if not crs.isValid():
+        alg.fail(tr("SOIL_VECTOR: the vector layer has no valid CRS."))
+    if crs.isGeographic():
+        alg.fail(tr("SOIL_VECTOR is in a geographic CRS ({0}, degrees): reproject it to a projected CRS "
+                    "(metres) or give a grid raster.").format(crs.authid()))
+    if not cell_size > 0:
+        alg.fail(tr("CELL_SIZE must be > 0 m, got {0}.").format(cell_size))
+    ext = source.sourceExtent()
+    if ext.isEmpty() or not math.isfinite(ext.width()):
+        alg.fail(tr("SOIL_VECTOR: the vector layer has no features."))
+    x0 = math.floor(ext.xMinimum() / cell_size) * cell_size
+    y1 = math.ceil(ext.yMaximum() / cell_size) * cell_size
+    nx = max(1, int(math.ceil((ext.xMaximum() - x0) / cell_size)))
+    ny = max(1, int(math.ceil((y1 - ext.yMinimum()) / cell_size)))
+    wkt = crs.toWkt(QgsCoordinateReferenceSystem.WKT_PREFERRED_GDAL)
+    return rio.GridSpec((x0, cell_size, 0.0, y1, 0.0, -cell_size), nx, ny, wkt)
+
+
+def soil_codes_on_grid(alg, parameters, context, grid: rio.GridSpec, workdir: str) -> str:
+    """A raster of soil codes on ``grid`` (float32 for polygons, nodata :data:`SOIL_NODATA`).
+
+    SOIL is warped onto the grid by nearest neighbour (returned unchanged if already
+    on it); SOIL_VECTOR polygons are copied with their SOIL_FIELD value (NULL codes are
+    skipped: no soil there) and rasterized (cell centres).  Fails naming the parameter.
+    """
+    try:
+        if alg.is_set(parameters, SOIL):
+            return rio.align_raster(raster_source(alg, parameters, SOIL, context), grid, "nearest", workdir=workdir)
+        path = _write_soil_polygons(alg, parameters, context, workdir)
+        return rio.rasterize_polygons(path, grid, field="value", init=SOIL_NODATA, nodata=SOIL_NODATA,
+                                      dtype="float32", workdir=workdir)
+    except rio.RasterIOError as exc:
+        alg.fail(str(exc))
+
+
+def _write_soil_polygons(alg, parameters, context, workdir) -> str:
+    source = alg.parameterAsSource(parameters, SOIL_VECTOR, context)
+    if source is None:
+        alg.fail(tr("SOIL_VECTOR: the vector layer could not be read."))
+    field = alg.parameterAsString(parameters, SOIL_FIELD, context)
+    idx = source.fields().lookupField(field)
+    if idx < 0:
+        alg.fail(tr("SOIL_FIELD: SOIL_VECTOR has no field '{0}'.").format(field))
+    crs = source.sourceCrs()
+    rows, bad = [], []
+    for f in source.getFeatures(QgsFeatureRequest()):
+        if not f.hasGeometry():
+            continue
+        v = f.attribute(idx)
+        if v is None or v == NULL:
+            continue
+        try:
+            rows.append((float(v), f.geometry().asWkb()))
+        except (TypeError, ValueError):
+            bad.append(str(v))
+    if bad:
+        alg.fail(tr("SOIL_FIELD: non-numeric soil codes: {0}").format("; ".join(bad[:10])))
+    if not rows:
+        alg.fail(tr("SOIL_VECTOR: no polygon with a soil code."))
+    path = rio.temp_path("soil", ".gpkg", workdir)
+    ds = ogr.GetDriverByName("GPKG").CreateDataSource(path)
+    srs = osr.SpatialReference()
+    srs.ImportFromWkt(crs.toWkt(QgsCoordinateReferenceSystem.WKT_PREFERRED_GDAL))
+    lyr = ds.CreateLayer("polygons", srs, ogr.wkbUnknown)
+    lyr.CreateField(ogr.FieldDefn("value", ogr.OFTReal))
+    defn = lyr.GetLayerDefn()
+    lyr.StartTransaction()
+    for value, wkb in rows:
+        feat = ogr.Feature(defn)
+        feat.SetGeometry(ogr.CreateGeometryFromWkb(bytes(wkb)))
+        feat.SetField("value", value)
+        lyr.CreateFeature(feat)
+    lyr.CommitTransaction()
+    ds = None
+    return path

@@ -1,0 +1,157 @@
+"""terrainmobility:frostdepth through processing.run and qgis_process."""
+
+import csv
+import datetime as dt
+import math
+
+import numpy as np
+import pytest
+from osgeo import gdal, ogr, osr
+from qgis.core import QgsProcessingException
+
+SAND, PEAT, UNKNOWN = 3, 14, 99
+
+
+def _soil_raster(path, codes):
+    arr = np.asarray(codes, dtype=np.int32)
+    drv = gdal.GetDriverByName("GTiff")
+    ds = drv.Create(str(path), arr.shape[1], arr.shape[0], 1, gdal.GDT_Int32)
+    ds.SetGeoTransform((500000.0, 10.0, 0.0, 7000000.0, 0.0, -10.0))
+    srs = osr.SpatialReference()
+    srs.ImportFromEPSG(3067)
+    ds.SetProjection(srs.ExportToWkt())
+    band = ds.GetRasterBand(1)
+    band.SetNoDataValue(-1)
+    band.WriteArray(arr)
+    ds = None
+    return str(path)
+
+
+def _series_csv(path, temps, start="2024-01-01", snow=None, dates=None):
+    d0 = dt.date.fromisoformat(start)
+    with open(path, "w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        w.writerow(["date", "temp_c"] + (["snow_m"] if snow is not None else []))
+        for i, t in enumerate(temps):
+            day = dates[i] if dates else (d0 + dt.timedelta(days=i)).isoformat()
+            w.writerow([day, t] + ([snow[i]] if snow is not None else []))
+    return str(path)
+
+
+def _read(path):
+    ds = gdal.Open(str(path))
+    band = ds.GetRasterBand(1)
+    return band.ReadAsArray().astype(float), band.GetNoDataValue(), ds.GetGeoTransform()
+
+
+@pytest.fixture()
+def soil(tmp_path):
+    return _soil_raster(tmp_path / "soil.tif", [[SAND, SAND, PEAT], [PEAT, -1, SAND]])
+
+
+def test_synthetic_winter_through_algorithm(run_alg, tmp_path, soil):
+    temps = _series_csv(tmp_path / "t.csv", [-10.0] * 30)
+    out = run_alg("frostdepth", {
+        "SOIL": soil, "TEMPERATURES": temps, "DATE": "2024-01-30",
+        "OUTPUT_FROST_DEPTH": str(tmp_path / "frost.tif"), "OUTPUT_THAW_DEPTH": str(tmp_path / "thaw.tif"),
+        "OUTPUT_SEASON_TABLE": str(tmp_path / "season.csv"), "OUTPUT_HTML": str(tmp_path / "r.html"),
+    })
+    frost, nd, gt = _read(out["OUTPUT_FROST_DEPTH"])
+    # cold content 10·24·30 = 7200 °C·h; sand k = 1.159: 1.159·√7200 = 98.34 cm; peat k = 0.6: 50.91 cm
+    assert frost[0, 0] == pytest.approx(1.159 * math.sqrt(7200) / 100, abs=1e-5)
+    assert frost[0, 0] == pytest.approx(0.9834, abs=1e-3)
+    assert frost[0, 2] == pytest.approx(0.6 * math.sqrt(7200) / 100, abs=1e-5)
+    assert frost[1, 1] == nd  # soil nodata → nodata
+    assert gt == (500000.0, 10.0, 0.0, 7000000.0, 0.0, -10.0)  # the soil grid
+    thaw, _, _ = _read(out["OUTPUT_THAW_DEPTH"])
+    assert thaw[0, 0] == 0.0
+    rows = list(csv.DictReader(open(out["OUTPUT_SEASON_TABLE"], encoding="utf-8")))
+    assert list(rows[0])[:6] == ["soil_code", "soil_name", "date", "cold_content_ch", "frost_depth_m",
+                                 "thaw_depth_m"]
+    assert {r["soil_code"] for r in rows} == {str(SAND), str(PEAT)}
+    last_sand = [r for r in rows if r["soil_code"] == str(SAND) and r["date"] == "2024-01-30"][0]
+    assert float(last_sand["cold_content_ch"]) == pytest.approx(7200.0)
+    assert float(last_sand["frost_depth_m"]) == pytest.approx(0.98345, abs=1e-4)
+    page = (tmp_path / "r.html").read_text(encoding="utf-8")
+    assert "<svg" in page and "polyline" in page
+
+
+def test_thaw_and_snow(run_alg, tmp_path, soil):
+    # 30 days −10 °C under 30 cm of snow (a = 0.40), then 5 days +5 °C
+    temps = _series_csv(tmp_path / "t.csv", [-10.0] * 30 + [5.0] * 5)
+    out = run_alg("frostdepth", {
+        "SOIL": soil, "TEMPERATURES": temps, "SNOW_DEPTH_M": 0.3,
+        "OUTPUT_FROST_DEPTH": str(tmp_path / "frost.tif"), "OUTPUT_THAW_DEPTH": str(tmp_path / "thaw.tif"),
+        "OUTPUT_FROST_FRONT": str(tmp_path / "front.tif"),
+    })
+    front, _, _ = _read(out["OUTPUT_FROST_FRONT"])
+    thaw, _, _ = _read(out["OUTPUT_THAW_DEPTH"])
+    frost, _, _ = _read(out["OUTPUT_FROST_DEPTH"])
+    # front: 1.159·√(0.4·7200) = 1.159·53.67 = 62.20 cm; thaw: 1.1·√(5·24·5) = 1.1·√600 = 26.94 cm
+    assert front[0, 0] == pytest.approx(1.159 * math.sqrt(2880) / 100, abs=1e-5)
+    assert thaw[0, 0] == pytest.approx(1.1 * math.sqrt(600) / 100, abs=1e-5)
+    assert frost[0, 0] == 0.0  # surface thawed: no bearing frost for the cost surface
+
+
+def test_cold_content_constant_and_polygons(run_alg, tmp_path):
+    path = str(tmp_path / "soil.gpkg")
+    ds = ogr.GetDriverByName("GPKG").CreateDataSource(path)
+    srs = osr.SpatialReference()
+    srs.ImportFromEPSG(3067)
+    lyr = ds.CreateLayer("soil", srs, ogr.wkbPolygon)
+    lyr.CreateField(ogr.FieldDefn("code", ogr.OFTInteger))
+    f = ogr.Feature(lyr.GetLayerDefn())
+    f.SetField("code", 4)  # fine sand k = 0.921
+    f.SetGeometry(ogr.CreateGeometryFromWkt("POLYGON((0 0,100 0,100 50,0 50,0 0))"))
+    lyr.CreateFeature(f)
+    ds = None
+    out = run_alg("frostdepth", {
+        "SOIL_VECTOR": path, "SOIL_FIELD": "code", "COLD_CONTENT_CH": 10000, "CELL_SIZE": 25,
+        "OUTPUT_FROST_DEPTH": str(tmp_path / "frost.tif"), "OUTPUT_THAW_DEPTH": str(tmp_path / "thaw.tif"),
+    })
+    frost, _, gt = _read(out["OUTPUT_FROST_DEPTH"])
+    assert frost.shape == (2, 4) and gt[1] == 25.0
+    assert np.allclose(frost, 0.921 * 100 / 100)  # 0.921·√10000 cm = 92.1 cm
+
+
+@pytest.mark.parametrize(
+    "temps, dates, extra, words",
+    [
+        ([-1, -2, -3], None, {"DATE": "2024-02-01"}, "outside the temperature series"),
+        ([-1, "", -3], None, {}, "temperature is missing"),
+        ([-1, -2], ["2024-01-02", "2024-01-01"], {}, "not sorted"),
+        ([-1, -2], ["2024-01-01", "2024-01-01"], {}, "duplicate date"),
+        ([-1, -2], None, {"TEMP_FIELD": "t_mean"}, "TEMP_FIELD"),
+        ([-1, -2], None, {"COLD_CONTENT_CH": 100}, "not both"),
+        ([-1, -2], None, {"DATE": "30.02.2024"}, "DATE"),
+    ],
+)
+def test_bad_series(run_alg, tmp_path, soil, temps, dates, extra, words):
+    path = _series_csv(tmp_path / "t.csv", temps, dates=dates)
+    with pytest.raises(QgsProcessingException) as err:
+        run_alg("frostdepth", {"SOIL": soil, "TEMPERATURES": path, **extra,
+                               "OUTPUT_FROST_DEPTH": str(tmp_path / "f.tif"),
+                               "OUTPUT_THAW_DEPTH": str(tmp_path / "t.tif")})
+    assert words in str(err.value)
+    assert not (tmp_path / "f.tif").exists()
+
+
+def test_unknown_soil_code(run_alg, tmp_path):
+    soil = _soil_raster(tmp_path / "s.tif", [[SAND, UNKNOWN]])
+    with pytest.raises(QgsProcessingException, match="soil code.*99"):
+        run_alg("frostdepth", {"SOIL": soil, "COLD_CONTENT_CH": 100,
+                               "OUTPUT_FROST_DEPTH": str(tmp_path / "f.tif"),
+                               "OUTPUT_THAW_DEPTH": str(tmp_path / "t.tif")})
+    assert not (tmp_path / "f.tif").exists()
+
+
+def test_qgis_process_frostdepth(qgis_process, tmp_path, soil):
+    temps = _series_csv(tmp_path / "t.csv", [-10.0] * 30 + [-5.0] * 10)
+    res = qgis_process("frostdepth", {
+        "SOIL": soil, "TEMPERATURES": temps, "DATE": "2024-01-30",
+        "OUTPUT_FROST_DEPTH": str(tmp_path / "frost.tif"), "OUTPUT_THAW_DEPTH": str(tmp_path / "thaw.tif"),
+        "OUTPUT_SEASON_TABLE": str(tmp_path / "season.csv"), "OUTPUT_HTML": str(tmp_path / "r.html"),
+    })
+    frost, _, _ = _read(res["results"]["OUTPUT_FROST_DEPTH"])
+    assert frost[0, 0] == pytest.approx(0.98345, abs=1e-4)
+    assert (tmp_path / "season.csv").exists()
