@@ -2,10 +2,12 @@
 
 from .costsurface import CostSurfaceAlgorithm
 from .frostdepth import FrostDepthAlgorithm
+from .icebearing import IceBearingAlgorithm
 from .machinereport import MachineReportAlgorithm
 
 ALGORITHMS = [
     MachineReportAlgorithm,
     CostSurfaceAlgorithm,
     FrostDepthAlgorithm,
+    IceBearingAlgorithm,
 ]
