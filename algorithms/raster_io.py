@@ -75,7 +75,7 @@ DEFAULT_CREATION_OPTIONS = ("TILED=YES", "BLOCKXSIZE=256", "BLOCKYSIZE=256", "CO
 TEMP_CREATION_OPTIONS = ("TILED=YES", "BLOCKXSIZE=256", "BLOCKYSIZE=256", "BIGTIFF=IF_SAFER")
 """Options of aligned temporary inputs: tiled, uncompressed (read fastest)."""
 
-DEFAULT_BLOCK_CELLS = 1 << 20
+DEFAULT_BLOCK_CELLS = 1 << 19
 """Target number of cells per block of :func:`process_blocks` when ``block_rows`` is not given."""
 
 

@@ -300,9 +300,9 @@ def test_read_full_masks_nodata_and_nan(tmp_path):
 
 
 def test_default_block_rows():
-    assert rio.default_block_rows(1000) == 1024 - 1024 % 256  # 2**20 // 1000 = 1048 → 1024
+    assert rio.default_block_rows(1000) == 512  # 2**19 // 1000 = 524 → multiple of 256: 512
     assert rio.default_block_rows(10_000_000) == 1
-    assert rio.default_block_rows(8000) == 131
+    assert rio.default_block_rows(4000) == 131  # 524288 // 4000 = 131 (< 256: kept)
 
 
 def test_multiband_output_with_descriptions(tmp_path, dem):
