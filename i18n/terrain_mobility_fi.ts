@@ -99,6 +99,7 @@
     </message>
     <message>
         <location filename="../algorithms/costsurface.py" line="180"/>
+        <location filename="../algorithms/sensitivity.py" line="126"/>
         <location filename="../algorithms/soil_params.py" line="57"/>
         <source>Soil table (CSV, soils.csv format; default: shipped)</source>
         <translation>Maalajitaulukko (CSV, soils.csv-muoto; oletus: mukana tuleva)</translation>
@@ -115,6 +116,7 @@
     </message>
     <message>
         <location filename="../algorithms/costsurface.py" line="192"/>
+        <location filename="../algorithms/sensitivity.py" line="139"/>
         <source>Tyre chains fitted</source>
         <translation>Rengasketjut asennettu</translation>
     </message>
@@ -248,12 +250,14 @@
     </message>
     <message>
         <location filename="../algorithms/costsurface.py" line="291"/>
+        <location filename="../algorithms/frostdepth.py" line="294"/>
         <source>Grid: {0} × {1} cells of {2:g} × {3:g} m.</source>
         <translation>Hila: {0} × {1} solua, solukoko {2:g} × {3:g} m.</translation>
     </message>
     <message>
         <location filename="../algorithms/costsurface.py" line="330"/>
         <location filename="../algorithms/costsurface.py" line="358"/>
+        <location filename="../algorithms/frostdepth.py" line="376"/>
         <location filename="../algorithms/standstoroad.py" line="381"/>
         <source>Canceled: no output written.</source>
         <translation>Keskeytetty: tuloksia ei kirjoitettu.</translation>
@@ -356,6 +360,441 @@
         <translation>CLEARANCE: kone ({0:g} m leveä, {1:g} m korkea) mahtuu jokaisesta läpikulusta.</translation>
     </message>
     <message>
+        <location filename="../algorithms/frostdepth.py" line="106"/>
+        <source>frost,thaw,Stefan,cold content,degree hours,snow,season,weather,temperature</source>
+        <translation>routa,roudan syvyys,sulaminen,Stefan,pakkassumma,astetunnit,lumi,kausi,sää,lämpötila,frost,thaw,Stefan,cold content,degree hours,snow,season,weather,temperature</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="109"/>
+        <source>Frost depth</source>
+        <translation>Roudan syvyys</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="112"/>
+        <source>&lt;p&gt;Frost and thaw depth on the soil grid for one day, from the paper's Weather object (§6): Stefan's formula z = k·√F (eq 6.1, z in cm, F in °C·h, k of table 6.1 from the soil table's &lt;code&gt;stefan_k&lt;/code&gt;), the snow insulation coefficient F_mod = a·F (eq 6.2, table 6.2, linear between rows) and the thaw depth d = 1.1·√P (eq 6.3, P = positive degree-hours).&lt;/p&gt;&lt;p&gt;&lt;b&gt;Weather input&lt;/b&gt;, one of:&lt;ul&gt;&lt;li&gt;&lt;b&gt;TEMPERATURES&lt;/b&gt;: a table layer or CSV file with one row per day: date (yyyy-mm-dd), daily mean air temperature (°C) and optionally snow depth (m). Column names in DATE_FIELD, TEMP_FIELD, SNOW_FIELD (defaults date, temp_c, snow_m). Dates must be sorted and consecutive, every temperature present; empty snow cells are interpolated. &lt;b&gt;DATE&lt;/b&gt; is the day evaluated (default: the last day). Cold content F sums 24·|T| over the frost days from the first row; warm days build the thaw sum P, which frost days refreeze.&lt;/li&gt;&lt;li&gt;&lt;b&gt;COLD_CONTENT_CH&lt;/b&gt; (°C·h, bare ground) and/or a &lt;b&gt;COLD_CONTENT_RASTER&lt;/b&gt;: no thaw.&lt;/li&gt;&lt;/ul&gt;&lt;/p&gt;&lt;p&gt;&lt;b&gt;Snow&lt;/b&gt;: SNOW_DEPTH_RASTER (m, per cell) wins over the series' snow column, which wins over SNOW_DEPTH_M.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Outputs&lt;/b&gt; (float32 GeoTIFF on the soil grid, m, nodata where the soil is unknown):&lt;ul&gt;&lt;li&gt;&lt;b&gt;OUTPUT_FROST_DEPTH&lt;/b&gt;: frost that bears, for the cost surface's FROST_DEPTH_RASTER — the Stefan frost depth while the surface is frozen, 0 once the surface has thawed (a thawed, over-saturated layer on frozen ground gives no pressure-spreading plate, §6.1);&lt;/li&gt;&lt;li&gt;&lt;b&gt;OUTPUT_THAW_DEPTH&lt;/b&gt;: thawed surface layer;&lt;/li&gt;&lt;li&gt;OUTPUT_FROST_FRONT (optional): the depth of the frost front k·√F_mod whatever the thaw.&lt;/li&gt;&lt;/ul&gt;The season table (CSV) gives per soil class and day the cold content (snow-modified), frost depth (front), thaw depth, thaw sum and bearing frost; the HTML report charts it.&lt;/p&gt;&lt;p&gt;Soil: SOIL raster (its grid is used) or SOIL_VECTOR polygons + SOIL_FIELD, rasterized on GRID (e.g. the DEM of the cost surface) or at CELL_SIZE over the polygons.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Roudan ja sulamisen syvyys maalajihilalla yhtenä päivänä mallin Sää-oliosta (§6): Stefanin kaava z = k·√F (kaava 6.1, z cm, F °C·h, taulukon 6.1 k maalajitaulukon sarakkeesta &lt;code&gt;stefan_k&lt;/code&gt;), lumen eristävyyskerroin F_mod = a·F (kaava 6.2, taulukko 6.2, rivien välillä lineaarisesti) ja sulamissyvyys d = 1,1·√P (kaava 6.3, P = positiiviset astetunnit).&lt;/p&gt;&lt;p&gt;&lt;b&gt;Säätieto&lt;/b&gt;, yksi seuraavista:&lt;ul&gt;&lt;li&gt;&lt;b&gt;TEMPERATURES&lt;/b&gt;: taulukkotaso tai CSV-tiedosto, jossa on rivi päivää kohti: päivämäärä (vvvv-kk-pp), vuorokauden keskilämpötila (°C) ja valinnaisesti lumensyvyys (m). Sarakkeiden nimet annetaan parametreissa DATE_FIELD, TEMP_FIELD, SNOW_FIELD (oletukset date, temp_c, snow_m). Päivämäärien on oltava järjestyksessä ja peräkkäisiä ja jokaisen lämpötilan annettu; tyhjät lumisolut interpoloidaan. &lt;b&gt;DATE&lt;/b&gt; on arvioitava päivä (oletus: viimeinen päivä). Pakkassumma F summaa 24·|T| pakkaspäiviltä ensimmäisestä rivistä alkaen; lämpimät päivät kerryttävät sulamissummaa P, jonka pakkaspäivät jäädyttävät takaisin.&lt;/li&gt;&lt;li&gt;&lt;b&gt;COLD_CONTENT_CH&lt;/b&gt; (°C·h, paljas maa) ja/tai &lt;b&gt;COLD_CONTENT_RASTER&lt;/b&gt;: ei sulamista.&lt;/li&gt;&lt;/ul&gt;&lt;/p&gt;&lt;p&gt;&lt;b&gt;Lumi&lt;/b&gt;: SNOW_DEPTH_RASTER (m, soluittain) ohittaa sarjan lumisarakkeen, joka ohittaa arvon SNOW_DEPTH_M.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Tulokset&lt;/b&gt; (float32-GeoTIFF maalajihilalla, m, nodata missä maalaji on tuntematon):&lt;ul&gt;&lt;li&gt;&lt;b&gt;OUTPUT_FROST_DEPTH&lt;/b&gt;: kantava routa kustannuspinnan FROST_DEPTH_RASTER-syötteeksi — Stefanin roudan syvyys niin kauan kuin pinta on jäässä, 0 kun pinta on sulanut (jäätyneen maan päällä oleva sulanut, vedellä kyllästynyt kerros ei muodosta painetta jakavaa laattaa, §6.1);&lt;/li&gt;&lt;li&gt;&lt;b&gt;OUTPUT_THAW_DEPTH&lt;/b&gt;: sulanut pintakerros;&lt;/li&gt;&lt;li&gt;OUTPUT_FROST_FRONT (valinnainen): routarajan syvyys k·√F_mod sulamisesta riippumatta.&lt;/li&gt;&lt;/ul&gt;Kausitaulukko (CSV) antaa maalajiluokittain ja päivittäin pakkassumman (lumella korjattu), roudan syvyyden (routaraja), sulamissyvyyden, sulamissumman ja kantavan roudan; HTML-raportti piirtää sen kaaviona.&lt;/p&gt;&lt;p&gt;Maalaji: SOIL-rasteri (sen hilaa käytetään) tai SOIL_VECTOR-polygonit ja SOIL_FIELD, rasteroituna hilalle GRID (esim. kustannuspinnan korkeusmalli) tai solukoolla CELL_SIZE polygonien alueelle.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="151"/>
+        <source>Grid raster for soil polygons (e.g. the DEM)</source>
+        <translation>Hilarasteri maalajipolygoneille (esim. korkeusmalli)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="153"/>
+        <source>Cell size for soil polygons without a grid raster [m]</source>
+        <translation>Solukoko maalajipolygoneille ilman hilarasteria [m]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="156"/>
+        <source>Daily temperatures (table or CSV)</source>
+        <translation>Vuorokauden lämpötilat (taulukko tai CSV)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="158"/>
+        <source>Date column</source>
+        <translation>Päivämääräsarake</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="160"/>
+        <source>Daily mean air temperature column [°C]</source>
+        <translation>Vuorokauden keskilämpötilan sarake [°C]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="162"/>
+        <source>Snow depth column [m] (optional)</source>
+        <translation>Lumensyvyyden sarake [m] (valinnainen)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="164"/>
+        <source>Day to evaluate (yyyy-mm-dd; empty: last day of the series)</source>
+        <translation>Arvioitava päivä (vvvv-kk-pp; tyhjä: sarjan viimeinen päivä)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="166"/>
+        <source>Cold content F, bare ground [°C·h] (instead of temperatures)</source>
+        <translation>Pakkassumma F, paljas maa [°C·h] (lämpötilojen sijaan)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="170"/>
+        <source>Cold content raster [°C·h]</source>
+        <translation>Pakkassummarasteri [°C·h]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="171"/>
+        <location filename="../algorithms/sensitivity.py" line="132"/>
+        <source>Snow depth [m]</source>
+        <translation>Lumensyvyys [m]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="173"/>
+        <source>Snow depth raster [m] (overrides)</source>
+        <translation>Lumensyvyysrasteri [m] (ohittaa arvon)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="175"/>
+        <source>Frost depth (bearing) [m]</source>
+        <translation>Roudan syvyys (kantava) [m]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="176"/>
+        <location filename="../algorithms/frostdepth.py" line="469"/>
+        <source>Thaw depth [m]</source>
+        <translation>Sulamissyvyys [m]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="177"/>
+        <source>Frost front depth [m]</source>
+        <translation>Routarajan syvyys [m]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="179"/>
+        <source>Season table per soil class</source>
+        <translation>Kausitaulukko maalajiluokittain</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="180"/>
+        <location filename="../algorithms/sensitivity.py" line="160"/>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV-tiedostot (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="182"/>
+        <location filename="../algorithms/frostdepth.py" line="443"/>
+        <location filename="../algorithms/frostdepth.py" line="444"/>
+        <source>Frost season report</source>
+        <translation>Routakauden raportti</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="183"/>
+        <location filename="../algorithms/machinereport.py" line="65"/>
+        <location filename="../algorithms/sensitivity.py" line="162"/>
+        <source>HTML files (*.html)</source>
+        <translation>HTML-tiedostot (*.html)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="192"/>
+        <source>Give either TEMPERATURES or COLD_CONTENT_CH / COLD_CONTENT_RASTER, not both.</source>
+        <translation>Anna joko TEMPERATURES tai COLD_CONTENT_CH / COLD_CONTENT_RASTER, ei molempia.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="194"/>
+        <source>Give the weather: TEMPERATURES (daily series) or COLD_CONTENT_CH / COLD_CONTENT_RASTER (°C·h).</source>
+        <translation>Anna säätieto: TEMPERATURES (päivittäinen sarja) tai COLD_CONTENT_CH / COLD_CONTENT_RASTER (°C·h).</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="199"/>
+        <source>COLD_CONTENT_CH must be between 0 and {0} °C·h, got {1}.</source>
+        <translation>COLD_CONTENT_CH:n on oltava välillä 0 … {0} °C·h, annettu {1}.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="204"/>
+        <source>SNOW_DEPTH_M must be between 0 and {0} m, got {1}.</source>
+        <translation>SNOW_DEPTH_M:n on oltava välillä 0 … {0} m, annettu {1}.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="209"/>
+        <location filename="../algorithms/frostdepth.py" line="272"/>
+        <source>DATE: {0}</source>
+        <translation>DATE: {0}</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="223"/>
+        <source>TEMPERATURES: the table could not be read.</source>
+        <translation>TEMPERATURES: taulukkoa ei voitu lukea.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="232"/>
+        <source>{0}: TEMPERATURES has no column '{1}' (columns: {2}).</source>
+        <translation>{0}: TEMPERATURES-taulukossa ei ole saraketta '{1}' (sarakkeet: {2}).</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="252"/>
+        <source>TEMPERATURES ({0}): {1}</source>
+        <translation>TEMPERATURES ({0}): {1}</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="253"/>
+        <source>Temperature series: {0} days, {1} … {2}{3}.</source>
+        <translation>Lämpötilasarja: {0} päivää, {1} … {2}{3}.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="254"/>
+        <source>, with snow depths</source>
+        <translation>, lumensyvyyksineen</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="274"/>
+        <source>{0}: cold content F = {1:.0f} °C·h (snow-modified {2:.0f}), thaw sum P = {3:.0f} °C·h.</source>
+        <translation>{0}: pakkassumma F = {1:.0f} °C·h (lumella korjattu {2:.0f}), sulamissumma P = {3:.0f} °C·h.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="315"/>
+        <source>Snow: SNOW_DEPTH_RASTER per cell.</source>
+        <translation>Lumi: SNOW_DEPTH_RASTER soluittain.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="317"/>
+        <source>Snow: the series' snow depth column, day by day.</source>
+        <translation>Lumi: sarjan lumensyvyyssarake, päivä päivältä.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="319"/>
+        <source>Snow: {0:g} m everywhere.</source>
+        <translation>Lumi: {0:g} m kaikkialla.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="349"/>
+        <source>COLD_CONTENT_RASTER: negative cold content; F is always ≥ 0 °C·h.</source>
+        <translation>COLD_CONTENT_RASTER: negatiivinen pakkassumma; F on aina ≥ 0 °C·h.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="355"/>
+        <source>SNOW_DEPTH_RASTER: negative snow depth.</source>
+        <translation>SNOW_DEPTH_RASTER: negatiivinen lumensyvyys.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="378"/>
+        <source>SOIL: soil code(s) not in the soil table {0}: {1}. Add them to a copy of soils.csv and give it as SOIL_TABLE.</source>
+        <translation>SOIL: maalajikoodeja puuttuu maalajitaulukosta {0}: {1}. Lisää ne soils.csv-tiedoston kopioon ja anna se SOIL_TABLE-syötteenä.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="383"/>
+        <source>Soil code(s) {0} have no stefan_k in the soil table: their cells are nodata.</source>
+        <translation>Maalajikoodeilla {0} ei ole maalajitaulukossa stefan_k-arvoa: niiden solut ovat nodata-arvoisia.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="386"/>
+        <source>No cell has a soil code: the rasters are all nodata.</source>
+        <translation>Yhdelläkään solulla ei ole maalajikoodia: rasterit ovat kokonaan nodata-arvoisia.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="387"/>
+        <source>Deepest frost front {0:.2f} m, deepest thaw {1:.2f} m.</source>
+        <translation>Syvin routaraja {0:.2f} m, syvin sulaminen {1:.2f} m.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="419"/>
+        <source>Frost depth (m)</source>
+        <translation>Roudan syvyys (m)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="421"/>
+        <source>Thaw depth (m)</source>
+        <translation>Sulamissyvyys (m)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="424"/>
+        <source>Frost front (m)</source>
+        <translation>Routaraja (m)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="446"/>
+        <source>Daily series {0} … {1} ({2} days). Evaluated day {3}: cold content F = {4:.0f} °C·h, snow-modified F_mod = {5:.0f} °C·h, thaw sum P = {6:.0f} °C·h.</source>
+        <translation>Päiväsarja {0} … {1} ({2} päivää). Arvioitu päivä {3}: pakkassumma F = {4:.0f} °C·h, lumella korjattu F_mod = {5:.0f} °C·h, sulamissumma P = {6:.0f} °C·h.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="452"/>
+        <source>Cold content given: F = {0:.0f} °C·h (bare ground); no thaw.</source>
+        <translation>Pakkassumma annettu: F = {0:.0f} °C·h (paljas maa); ei sulamista.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="454"/>
+        <source>snow depth per cell from SNOW_DEPTH_RASTER (the table and chart use SNOW_DEPTH_M = {0:g} m)</source>
+        <translation>lumensyvyys soluittain SNOW_DEPTH_RASTER-rasterista (taulukko ja kaavio käyttävät arvoa SNOW_DEPTH_M = {0:g} m)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="455"/>
+        <source>snow depth from the series, day by day</source>
+        <translation>lumensyvyys sarjasta, päivä päivältä</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="456"/>
+        <source>snow depth {0:g} m</source>
+        <translation>lumensyvyys {0:g} m</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="457"/>
+        <source>Snow</source>
+        <translation>Lumi</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="458"/>
+        <source>Frost depth z = k·√F_mod (eq 6.1, 6.2), thaw depth d = 1.1·√P (eq 6.3, at most z). The frost depth raster holds the bearing frost (z while the surface is frozen, 0 after the surface thaws).</source>
+        <translation>Roudan syvyys z = k·√F_mod (kaavat 6.1, 6.2), sulamissyvyys d = 1,1·√P (kaava 6.3, enintään z). Roudan syvyyden rasterissa on kantava routa (z niin kauan kuin pinta on jäässä, 0 pinnan sulettua).</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="462"/>
+        <source>No soil class on the grid.</source>
+        <translation>Hilalla ei ole yhtään maalajiluokkaa.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="467"/>
+        <source>Evaluated day, per soil class</source>
+        <translation>Arvioitu päivä maalajiluokittain</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="469"/>
+        <source>Code</source>
+        <translation>Koodi</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="469"/>
+        <source>Soil</source>
+        <translation>Maalaji</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="469"/>
+        <source>Cold content F_mod [°C·h]</source>
+        <translation>Pakkassumma F_mod [°C·h]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="469"/>
+        <location filename="../algorithms/sensitivity.py" line="140"/>
+        <source>Frost depth [m]</source>
+        <translation>Roudan syvyys [m]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="470"/>
+        <source>Bearing frost [m]</source>
+        <translation>Kantava routa [m]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="492"/>
+        <source>frost</source>
+        <translation>routa</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="494"/>
+        <source>thaw</source>
+        <translation>sulaminen</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="495"/>
+        <source>Frost (solid) and thaw (dashed) depth through the season</source>
+        <translation>Roudan (yhtenäinen viiva) ja sulamisen (katkoviiva) syvyys kauden aikana</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="496"/>
+        <source>depth below ground [m]</source>
+        <translation>syvyys maanpinnasta [m]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/frostdepth.py" line="498"/>
+        <source>daily mean air temperature [°C]</source>
+        <translation>vuorokauden keskilämpötila [°C]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="57"/>
+        <source>air temperature {0:g} °C above +{1:g} °C: haulage on ice stops</source>
+        <translation>ilman lämpötila {0:g} °C on yli +{1:g} °C: jäälläajo lopetetaan</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="60"/>
+        <source>effective ice {0:.1f} cm thinner than {1:g} cm (table 3.7): no safe mass</source>
+        <translation>tehollinen jää {0:.1f} cm on ohuempi kuin {1:g} cm (taulukko 3.7): ei turvallista massaa</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="65"/>
+        <source>; {0:g} thaw day(s), {1:g} allowed without reduction, −{2:g} t</source>
+        <translation>; {0:g} suojapäivää, {1:g} sallittu ilman vähennystä, −{2:g} t</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="68"/>
+        <source>thaw days used up the bearing capacity ({0:.1f} t by table 3.7{1})</source>
+        <translation>suojapäivät kuluttivat kantavuuden ({0:.1f} t taulukon 3.7 mukaan{1})</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="70"/>
+        <source>machine {0:.1f} t heavier than the allowed {1:.1f} t (effective ice {2:.1f} cm{3})</source>
+        <translation>kone {0:.1f} t on painavampi kuin sallittu {1:.1f} t (tehollinen jää {2:.1f} cm{3})</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="72"/>
+        <source>ok: machine {0:.1f} t ≤ allowed {1:.1f} t (effective ice {2:.1f} cm{3})</source>
+        <translation>ok: kone {0:.1f} t ≤ sallittu {1:.1f} t (tehollinen jää {2:.1f} cm{3})</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="79"/>
+        <source>ice,lake,bearing capacity,winter road,thaw,table 3.7,go no-go</source>
+        <translation>jää,järvi,kantavuus,jäätie,talvitie,teräsjää,kohvajää,sulaminen,taulukko 3.7,ice,lake,bearing capacity,winter road,thaw,table 3.7,go no-go</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="82"/>
+        <location filename="../algorithms/icebearing.py" line="107"/>
+        <source>Ice bearing</source>
+        <translation>Jään kantavuus</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="85"/>
+        <source>&lt;p&gt;Checks lake and river ice for a machine (§3.2.6, table 3.7, Puutavaran veteen- ja jäälleajo 1991). Effective ice depth = blue ice + ½ snow ice (cm). The allowed vehicle mass is table 3.7, linear between its rows; below 20 cm no mass is allowed, above 105 cm it stays 60 t. Each day with mean temperature above 0 °C takes 5 t off; ice thicker than 105 cm allows one such day per full 10 cm above 105 cm without reduction. Above +4 °C haulage on ice stops.&lt;/p&gt;&lt;p&gt;Values come from the feature fields (ICE_BLUE_FIELD, ICE_SNOW_FIELD, THAW_DAYS_FIELD, AIR_TEMP_FIELD) where set and not NULL, else from the constants. The output copies the WATER polygons with effective_ice_cm, allowed_mass_t, machine_mass_t (total mass M_T + M_L + M_B), go (1/0: machine mass ≤ allowed mass) and reason.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Tarkistaa järvi- ja jokijään kantavuuden koneelle (§3.2.6, taulukko 3.7, Puutavaran veteen- ja jäälleajo 1991). Tehollinen jään paksuus = teräsjää + ½ kohvajää (cm). Sallittu ajoneuvon massa saadaan taulukosta 3.7, rivien välillä lineaarisesti; alle 20 cm:n jäällä massaa ei sallita, yli 105 cm:n jäällä se pysyy 60 tonnissa. Jokainen päivä, jonka keskilämpötila on yli 0 °C, vähentää 5 t; yli 105 cm paksu jää sallii yhden tällaisen päivän jokaista täyttä 10 cm:ä kohti yli 105 cm:n ilman vähennystä. Yli +4 °C:ssa jäälläajo lopetetaan.&lt;/p&gt;&lt;p&gt;Arvot luetaan kohteiden kentistä (ICE_BLUE_FIELD, ICE_SNOW_FIELD, THAW_DAYS_FIELD, AIR_TEMP_FIELD), kun ne on asetettu eivätkä ole NULL, muuten vakioista. Tulos kopioi WATER-polygonit ja lisää kentät effective_ice_cm, allowed_mass_t, machine_mass_t (kokonaismassa M_T + M_L + M_B), go (1/0: koneen massa ≤ sallittu massa) ja reason.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="98"/>
+        <source>Water polygons (lakes, rivers)</source>
+        <translation>Vesialueiden polygonit (järvet, joet)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="104"/>
+        <source>{0}: field (overrides the value per feature)</source>
+        <translation>{0}: kenttä (ohittaa arvon kohteittain)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="116"/>
+        <source>{0}: {1} must be between {2:g} and {3:g}, got {4:g}.</source>
+        <translation>{0}: arvon {1} on oltava välillä {2:g} … {3:g}, annettu {4:g}.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="127"/>
+        <source>WATER: the layer could not be read.</source>
+        <translation>WATER: tasoa ei voitu lukea.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="135"/>
+        <source>{0}: WATER has no field '{1}'.</source>
+        <translation>{0}: WATER-tasolla ei ole kenttää '{1}'.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="153"/>
+        <source>{0}: feature {1}: '{2}' is not a number.</source>
+        <translation>{0}: kohde {1}: '{2}' ei ole luku.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="155"/>
+        <source>negative</source>
+        <translation>negatiivinen</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="155"/>
+        <source>out of range</source>
+        <translation>sallitun välin ulkopuolella</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="156"/>
+        <source>{0}: feature {1}: {2} {3} = {4:g} (allowed {5:g} … {6:g}).</source>
+        <translation>{0}: kohde {1}: {2} {3} = {4:g} (sallittu {5:g} … {6:g}).</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="161"/>
+        <source>{0}: {1} feature(s) with NULL use {2} = {3:g}.</source>
+        <translation>{0}: {1} kohdetta, joilla on NULL, käyttää arvoa {2} = {3:g}.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="176"/>
+        <source>WATER already has a field '{0}'; rename it (the output adds {1}).</source>
+        <translation>WATER-tasolla on jo kenttä '{0}'; nimeä se uudelleen (tulos lisää kentät {1}).</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="186"/>
+        <source>OUTPUT: the output layer could not be created.</source>
+        <translation>OUTPUT: tulostasoa ei voitu luoda.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="200"/>
+        <source>{0} of {1} water feature(s) carry the machine ({2:.1f} t).</source>
+        <translation>{0}/{1} vesialueen kohdetta kantaa koneen ({2:.1f} t).</translation>
+    </message>
+    <message>
         <location filename="../algorithms/machine_params.py" line="43"/>
         <source>Tractor's own (tare) mass M_T [kg]</source>
         <translation>Traktorin oma massa (tyhjäpaino) M_T [kg]</translation>
@@ -377,11 +816,13 @@
     </message>
     <message>
         <location filename="../algorithms/machine_params.py" line="49"/>
+        <location filename="../algorithms/sensitivity.py" line="60"/>
         <source>Tyre breadth b [m]</source>
         <translation>Renkaan leveys b [m]</translation>
     </message>
     <message>
         <location filename="../algorithms/machine_params.py" line="51"/>
+        <location filename="../algorithms/sensitivity.py" line="61"/>
         <source>Tyre diameter d [m]</source>
         <translation>Renkaan halkaisija d [m]</translation>
     </message>
@@ -545,11 +986,6 @@
         <translation>&lt;p&gt;Laskee mallin Kone-olion metsäkoneelle: etu- ja takatelin pyöräkuormat (kaavat 2.1–2.4, kN), renkaan painuman (2.5, m), kosketuspaineen (2.6, kPa), kosketuspinta-alan, -pituuden ja ekvivalentin kosketussäteen (2.8–2.10) teleittäin, käytettävissä olevan nettotehon (§2.1.5, kW) ja suurimman kulkuvastuksen, jolla 0,1 m/s:n tehoehto vielä täyttyy (kaava 2.11).&lt;/p&gt;&lt;p&gt;Tulokset ovat lukuja (käytettävissä graafisessa mallintajassa ja komennolla &lt;code&gt;qgis_process --json&lt;/code&gt;), HTML-raportti ja valinnaisesti koneen JSON-tiedosto, jonka muut algoritmit hyväksyvät &lt;b&gt;konetiedostona&lt;/b&gt;.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/machinereport.py" line="65"/>
-        <source>HTML files (*.html)</source>
-        <translation>HTML-tiedostot (*.html)</translation>
-    </message>
-    <message>
         <location filename="../algorithms/machinereport.py" line="71"/>
         <source>Machine file (JSON)</source>
         <translation>Konetiedosto (JSON)</translation>
@@ -571,6 +1007,7 @@
     </message>
     <message>
         <location filename="../algorithms/machinereport.py" line="124"/>
+        <location filename="../algorithms/sensitivity.py" line="306"/>
         <source>Value</source>
         <translation>Arvo</translation>
     </message>
@@ -595,303 +1032,543 @@
         <translation>Koneen lähtötiedot</translation>
     </message>
     <message>
+        <location filename="../algorithms/sensitivity.py" line="58"/>
+        <source>Inflation pressure p_i [kPa]</source>
+        <translation>Täyttöpaine p_i [kPa]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="59"/>
+        <source>Load mass M_L [kg]</source>
+        <translation>Kuorman massa M_L [kg]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="62"/>
+        <source>Soil moisture w [%]</source>
+        <translation>Maan vesipitoisuus w [%]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="63"/>
+        <source>Snow depth h [m]</source>
+        <translation>Lumensyvyys h [m]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="64"/>
+        <source>Frost depth d [m]</source>
+        <translation>Roudan syvyys d [m]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="65"/>
+        <source>Young's modulus E [kPa]</source>
+        <translation>Kimmomoduuli E [kPa]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="66"/>
+        <source>Cohesion c [kPa]</source>
+        <translation>Koheesio c [kPa]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="67"/>
+        <source>Friction angle φ [°]</source>
+        <translation>Kitkakulma φ [°]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="68"/>
+        <source>Slope α [°] (uphill +)</source>
+        <translation>Kaltevuus α [°] (ylämäki +)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="74"/>
+        <source>Wheel load W [kN]</source>
+        <translation>Pyöräkuorma W [kN]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="75"/>
+        <source>Contact pressure q [kPa]</source>
+        <translation>Kosketuspaine q [kPa]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="76"/>
+        <source>Sinkage z [m]</source>
+        <translation>Uppouma z [m]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="77"/>
+        <source>Rolling coefficient μ_R</source>
+        <translation>Vierintävastuskerroin μ_R</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="78"/>
+        <source>Safe load / wheel load</source>
+        <translation>Turvallinen kuorma / pyöräkuorma</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="79"/>
+        <source>F_b [kN]</source>
+        <translation>Kulkuvastus F_b [kN]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="80"/>
+        <source>Speed v [m/s]</source>
+        <translation>Nopeus v [m/s]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="81"/>
+        <source>Cost [kJ/100 m]</source>
+        <translation>Kustannus [kJ/100 m]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="100"/>
+        <source>sensitivity,elasticity,parameters,table,inflation pressure,load,tyre,moisture,snow,frost,slope</source>
+        <translation>herkkyys,jousto,parametrit,taulukko,täyttöpaine,rengaspaine,kuorma,rengas,kosteus,lumi,routa,kaltevuus,sensitivity,elasticity,parameters,table,inflation pressure,load,tyre,moisture,snow,frost,slope</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="103"/>
+        <location filename="../algorithms/sensitivity.py" line="258"/>
+        <location filename="../algorithms/sensitivity.py" line="259"/>
+        <source>Sensitivity table</source>
+        <translation>Herkkyystaulukko</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="106"/>
+        <source>&lt;p&gt;The table form of §7.2: for one machine and one base terrain condition (soil class from the soil table, moisture, snow, frost, slope), each chosen parameter is varied alone over ±RANGE_PCT % in STEPS steps each side (or over the values given in VALUES, e.g. &lt;code&gt;INFLATION_PRESSURE_KPA=200,300,400; SLOPE_DEG=-10,0,10&lt;/code&gt;), and the model's responses are tabulated: wheel load, contact pressure, sinkage, rolling coefficient (of the heavier bogie), safe wheel load margin (safe load / wheel load, smaller bogie value; below 1 the soil fails), F_b, speed and energy cost per 100 m on the slope (F = F_G + F_b floored at 0.015·W, v = min(v_max, P_net/F)).&lt;/p&gt;&lt;p&gt;&lt;b&gt;Elasticity&lt;/b&gt; = (Δoutput/output)/(Δinput/input) against the base (at the base row: central difference). The CSV column &lt;code&gt;elasticity&lt;/code&gt; is the cost's; elasticity_&amp;lt;output&amp;gt; columns give the others. The HTML highlights them and charts each parameter.&lt;/p&gt;&lt;p&gt;A parameter with base 0 has no ± % range: snow and frost depth then run from 0 to ½ the tyre diameter and to 0.5 m, slope from −20° to +20°; others (cohesion of a frictional soil, friction angle of a cohesive soil, load of an unloaded machine) are not used by the model there.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;§7.2:n taulukkomuoto: yhdelle koneelle ja yhdelle maaston perustilanteelle (maalajiluokka maalajitaulukosta, kosteus, lumi, routa, kaltevuus) kutakin valittua parametria vaihdellaan yksinään välillä ±RANGE_PCT % STEPS askeleella kumpaankin suuntaan (tai VALUES-parametrissa annetuilla arvoilla, esim. &lt;code&gt;INFLATION_PRESSURE_KPA=200,300,400; SLOPE_DEG=-10,0,10&lt;/code&gt;), ja mallin vasteet taulukoidaan: pyöräkuorma, kosketuspaine, uppouma, vierintävastuskerroin (raskaamman telin), turvallisen pyöräkuorman marginaali (turvallinen kuorma / pyöräkuorma, telien pienempi arvo; alle 1 maa pettää), F_b, nopeus ja energiakustannus 100 metriä kohti rinteessä (F = F_G + F_b, vähintään 0,015·W, v = min(v_max, P_net/F)).&lt;/p&gt;&lt;p&gt;&lt;b&gt;Jousto&lt;/b&gt; = (Δtulos/tulos)/(Δsyöte/syöte) perustilanteeseen verrattuna (perusrivillä keskeisdifferenssi). CSV-sarake &lt;code&gt;elasticity&lt;/code&gt; on kustannuksen jousto; sarakkeet elasticity_&amp;lt;output&amp;gt; antavat muiden tulosten joustot. HTML korostaa ne ja piirtää kaavion kustakin parametrista.&lt;/p&gt;&lt;p&gt;Parametrilla, jonka perusarvo on 0, ei ole ± %-väliä: lumen ja roudan syvyys vaihtelevat silloin välillä 0 … ½ renkaan halkaisijaa ja 0 … 0,5 m, kaltevuus välillä −20° … +20°; muita (kitkamaan koheesio, koheesiomaan kitkakulma, kuormaamattoman koneen kuorma) malli ei tällöin käytä.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="127"/>
+        <source>Soil code (from the soil table)</source>
+        <translation>Maalajikoodi (maalajitaulukosta)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="130"/>
+        <source>Soil moisture [%] (empty: the soil's natural moisture)</source>
+        <translation>Maan vesipitoisuus [%] (tyhjä: maalajin luonnollinen vesipitoisuus)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="135"/>
+        <source>Snow density (eq 3.5 low, 3.6 high)</source>
+        <translation>Lumen tiheys (kaava 3.5 pieni, 3.6 suuri)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="143"/>
+        <source>Slope along the move [°] (uphill +)</source>
+        <translation>Kaltevuus ajosuunnassa [°] (ylämäki +)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="146"/>
+        <source>Parameters to vary</source>
+        <translation>Vaihdeltavat parametrit</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="150"/>
+        <source>Range ± [%]</source>
+        <translation>Vaihteluväli ± [%]</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="153"/>
+        <source>Steps each side</source>
+        <translation>Askelia kumpaankin suuntaan</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="157"/>
+        <source>Own values (NAME=v1,v2,…; NAME2=…), instead of the range for those parameters</source>
+        <translation>Omat arvot (NIMI=a1,a2,…; NIMI2=…) vaihteluvälin sijaan näille parametreille</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="159"/>
+        <source>Sensitivity table (CSV)</source>
+        <translation>Herkkyystaulukko (CSV)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="161"/>
+        <source>Sensitivity report (HTML)</source>
+        <translation>Herkkyysraportti (HTML)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="220"/>
+        <source>Base: F_b = {0:.2f} kN, cost {1:.0f} kJ/100 m, {2}.</source>
+        <translation>Perustilanne: F_b = {0:.2f} kN, kustannus {1:.0f} kJ/100 m, {2}.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="235"/>
+        <source>{0} rows for {1} parameter(s).</source>
+        <translation>{0} riviä {1} parametrille.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="261"/>
+        <source>Base: soil {0} {1} ({2}), moisture {3:g} %, snow {4:g} m ({5} density{6}), frost {7:g} m, slope {8:g}°. F_b = {9:.2f} kN, speed {10:.2f} m/s, cost {11:.0f} kJ per 100 m — {12}.</source>
+        <translation>Perustilanne: maalaji {0} {1} ({2}), vesipitoisuus {3:g} %, lumi {4:g} m ({5} tiheys{6}), routa {7:g} m, kaltevuus {8:g}°. F_b = {9:.2f} kN, nopeus {10:.2f} m/s, kustannus {11:.0f} kJ 100 metriä kohti — {12}.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="265"/>
+        <source>high</source>
+        <translation>suuri</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="265"/>
+        <source>low</source>
+        <translation>pieni</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="265"/>
+        <source>, chains</source>
+        <translation>, ketjut</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="269"/>
+        <source>Values outside the machine's valid range were left out:</source>
+        <translation>Koneen sallitun alueen ulkopuoliset arvot jätettiin pois:</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="271"/>
+        <source>Elasticities at the base</source>
+        <translation>Joustot perustilanteessa</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="271"/>
+        <source>(Δoutput/output)/(Δinput/input): 1 means a 10 % change of the parameter changes the output by 10 %. Red |e| ≥ 1, orange ≥ 0.3, yellow ≥ 0.05, grey: (almost) no effect, blank: not defined (base 0).</source>
+        <translation>(Δtulos/tulos)/(Δsyöte/syöte): 1 tarkoittaa, että parametrin 10 %:n muutos muuttaa tulosta 10 %. Punainen |e| ≥ 1, oranssi ≥ 0,3, keltainen ≥ 0,05, harmaa: (lähes) ei vaikutusta, tyhjä: ei määritelty (perusarvo 0).</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="274"/>
+        <source>Parameter</source>
+        <translation>Parametri</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="290"/>
+        <source>Base value {0:g}: not used by the model for this soil / machine (no range).</source>
+        <translation>Perusarvo {0:g}: malli ei käytä tätä parametria tälle maalajille / koneelle (ei vaihteluväliä).</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="302"/>
+        <source>% of the base value</source>
+        <translation>% perusarvosta</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="303"/>
+        <source>% of the first row</source>
+        <translation>% ensimmäisestä rivistä</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="306"/>
+        <source>Change %</source>
+        <translation>Muutos %</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="307"/>
+        <source>Go</source>
+        <translation>Ajettava</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="307"/>
+        <source>Elasticity of cost</source>
+        <translation>Kustannuksen jousto</translation>
+    </message>
+    <message>
         <location filename="../algorithms/soil_params.py" line="107"/>
         <source>SOIL: {0}</source>
-        <translation type="unfinished"></translation>
+        <translation>SOIL: {0}</translation>
     </message>
     <message>
         <location filename="../algorithms/soil_params.py" line="116"/>
         <location filename="../algorithms/soil_params.py" line="156"/>
         <source>SOIL_VECTOR: the vector layer could not be read.</source>
-        <translation type="unfinished"></translation>
+        <translation>SOIL_VECTOR: vektoritasoa ei voitu lukea.</translation>
     </message>
     <message>
         <location filename="../algorithms/soil_params.py" line="119"/>
         <source>SOIL_VECTOR: the vector layer has no valid CRS.</source>
-        <translation type="unfinished"></translation>
+        <translation>SOIL_VECTOR: vektoritasolla ei ole kelvollista koordinaattijärjestelmää.</translation>
     </message>
     <message>
         <location filename="../algorithms/soil_params.py" line="121"/>
         <source>SOIL_VECTOR is in a geographic CRS ({0}, degrees): reproject it to a projected CRS (metres) or give a grid raster.</source>
-        <translation type="unfinished"></translation>
+        <translation>SOIL_VECTOR on maantieteellisessä koordinaattijärjestelmässä ({0}, asteina): projisoi se tasokoordinaatistoon (metrit) tai anna hilarasteri.</translation>
     </message>
     <message>
         <location filename="../algorithms/soil_params.py" line="124"/>
         <source>CELL_SIZE must be &gt; 0 m, got {0}.</source>
-        <translation type="unfinished"></translation>
+        <translation>CELL_SIZE:n on oltava &gt; 0 m, annettu {0}.</translation>
     </message>
     <message>
         <location filename="../algorithms/soil_params.py" line="127"/>
         <source>SOIL_VECTOR: the vector layer has no features.</source>
-        <translation type="unfinished"></translation>
+        <translation>SOIL_VECTOR: vektoritasolla ei ole kohteita.</translation>
     </message>
     <message>
         <location filename="../algorithms/soil_params.py" line="176"/>
         <source>SOIL_VECTOR: no polygon with a soil code.</source>
-        <translation type="unfinished"></translation>
+        <translation>SOIL_VECTOR: yhdelläkään polygonilla ei ole maalajikoodia.</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="168"/>
         <source>stands,forwarding,forwarding distance,landing,roadside,road,forest,haulage,route,least cost</source>
-        <translation type="unfinished"></translation>
+        <translation>kuvio,metsikkökuvio,lähikuljetus,kuljetusmatka,varastopaikka,tienvarsi,tie,metsä,reitti,stands,forwarding,forwarding distance,landing,roadside,road,forest,haulage,route,least cost</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="171"/>
         <source>Stands to road (forwarding routes and landings)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kuviolta tielle (kuljetusreitit ja varastopaikat)</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="174"/>
         <source>&lt;p&gt;For every tree stand (§4) the cheapest off-road route of the machine from the stand's haulage centre to the nearest reachable road cell (§5), on the cost surface of §7: moves priced by the route model of &lt;i&gt;Optimal route&lt;/i&gt; (slope resistance of table 3.1 in the direction of travel, F_b of the cells, lateral-inclination and power go/no-go per move).&lt;/p&gt;&lt;p&gt;One multi-source search runs from all road cells on the reversed graph, so each stand's cost is exact for travel &lt;b&gt;from the stand to the road&lt;/b&gt;, and the run time hardly grows with the number of stands.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Inputs&lt;/b&gt;: stand polygons (optional id field and volume/weight field), road lines with an optional filter expression for the roads that can take a landing (e.g. &lt;code&gt;"road_class" &amp;gt;= 5&lt;/code&gt;), the DEM (projected CRS), the RESISTANCE raster of &lt;i&gt;Cost surface&lt;/i&gt; (F_b, kN; nodata = no-go) and optionally its coefficient of disadvantage raster and its reason raster (to say why a stand's centre is no-go). The graphical-modeller model &lt;i&gt;Stands to road with season&lt;/i&gt; chains frost depth → cost surface → this algorithm.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Haulage centre&lt;/b&gt;: the polygon centroid (may fall outside a concave stand), a point guaranteed on the polygon, or the mean of the stand's cells weighted by the VOLUME_RASTER (m³/ha) — by cell area, i.e. the mean of the cell centres, when no volume raster is given.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Outputs&lt;/b&gt;: routes (one line per reachable stand, with the attributes of &lt;i&gt;Optimal route&lt;/i&gt;), the stands with forwarding distance (horizontal route length, m), surface distance, cost, energy, time, reachable yes/no and the reason, and the landings (one point per road cell that receives stands, with the number of stands, their ids, their summed weight and the road's attributes). Invalid geometries are repaired; multipart stands are one stand.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;Jokaiselle metsikkökuviolle (§4) koneen edullisin maastoreitti kuvion kuljetuskeskipisteestä lähimpään saavutettavaan tiesoluun (§5) §7:n kustannuspinnalla: siirtymät hinnoitellaan &lt;i&gt;Optimaalisen reitin&lt;/i&gt; reittimallilla (taulukon 3.1 kaltevuusvastus ajosuunnassa, solujen F_b, sivukaltevuuden ja tehon ajettavuusehdot siirtymittäin).&lt;/p&gt;&lt;p&gt;Yksi monilähdehaku lähtee kaikista tiesoluista käännetyssä verkossa, joten kunkin kuvion kustannus on tarkka ajolle &lt;b&gt;kuviolta tielle&lt;/b&gt;, eikä ajoaika juuri kasva kuvioiden määrän mukana.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Syötteet&lt;/b&gt;: kuviopolygonit (valinnainen tunnuskenttä ja tilavuus-/painokenttä), tieviivat ja valinnainen suodatinlauseke teille, joille voi tehdä varastopaikan (esim. &lt;code&gt;"road_class" &amp;gt;= 5&lt;/code&gt;), korkeusmalli (tasokoordinaatisto), &lt;i&gt;Kustannuspinnan&lt;/i&gt; RESISTANCE-rasteri (F_b, kN; nodata = ajokelvoton) ja valinnaisesti sen haittakerroinrasteri ja syyrasteri (kertomaan, miksi kuvion keskipiste on ajokelvoton). Graafisen mallintajan malli &lt;i&gt;Stands to road with season&lt;/i&gt; ketjuttaa roudan syvyys → kustannuspinta → tämä algoritmi.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Kuljetuskeskipiste&lt;/b&gt;: polygonin painopiste (voi osua koveran kuvion ulkopuolelle), polygonin sisällä varmasti oleva piste tai kuvion solujen keskiarvo VOLUME_RASTER-rasterin (m³/ha) tilavuuksilla painotettuna — ilman tilavuusrasteria solujen pinta-alalla eli solujen keskipisteiden keskiarvo.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Tulokset&lt;/b&gt;: reitit (yksi viiva saavutettavaa kuviota kohti &lt;i&gt;Optimaalisen reitin&lt;/i&gt; ominaisuustiedoin), kuviot kuljetusmatkoineen (reitin vaakapituus, m), pintamatka, kustannus, energia, aika, saavutettavuus kyllä/ei ja syy, sekä varastopaikat (yksi piste jokaista kuvioita vastaanottavaa tiesolua kohti: kuvioiden määrä, niiden tunnukset, yhteenlaskettu paino ja tien ominaisuustiedot). Virheelliset geometriat korjataan; moniosainen kuvio on yksi kuvio.&lt;/p&gt;</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="202"/>
         <source>Tree stands (polygons)</source>
-        <translation type="unfinished"></translation>
+        <translation>Metsikkökuviot (polygonit)</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="204"/>
         <source>Stand id field (empty: feature id)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kuviotunnuksen kenttä (tyhjä: kohteen id)</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="207"/>
         <source>Volume / weight field (e.g. m³), summed per landing</source>
-        <translation type="unfinished"></translation>
+        <translation>Tilavuus- / painokenttä (esim. m³), summataan varastopaikoittain</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="210"/>
         <source>Roads (lines)</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiet (viivat)</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="212"/>
         <source>Roads that can take a landing (filter expression; empty: all)</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiet, joille voi tehdä varastopaikan (suodatinlauseke; tyhjä: kaikki)</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="216"/>
         <source>Horizontal resistance F_b [kN] (Cost surface output; nodata = no-go)</source>
-        <translation type="unfinished"></translation>
+        <translation>Vaakasuora kulkuvastus F_b [kN] (Kustannuspinnan tulos; nodata = ajokelvoton)</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="218"/>
         <source>Coefficient of disadvantage raster (Cost surface output; nodata = forbidden)</source>
-        <translation type="unfinished"></translation>
+        <translation>Haittakerroinrasteri (Kustannuspinnan tulos; nodata = kielletty)</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="220"/>
         <source>No-go reason raster (Cost surface output, for messages)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ajokelvottomuuden syyrasteri (Kustannuspinnan tulos, ilmoituksia varten)</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="225"/>
         <source>Growing stock raster [m³/ha] (for the volume-weighted centre)</source>
-        <translation type="unfinished"></translation>
+        <translation>Puustotilavuusrasteri [m³/ha] (tilavuuspainotettua keskipistettä varten)</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="226"/>
         <source>Haulage centre of a stand</source>
-        <translation type="unfinished"></translation>
+        <translation>Kuvion kuljetuskeskipiste</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="230"/>
         <source>Moves: 8 neighbours or 16 (with knight moves)</source>
-        <translation type="unfinished"></translation>
+        <translation>Siirtymät: 8 naapuria tai 16 (ratsun siirrot mukana)</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="234"/>
         <source>Cost to minimise: energy (kJ) or time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Minimoitava kustannus: energia (kJ) tai aika (s)</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="239"/>
         <source>Lateral inclination limit [°] (§3.1.1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Sivukaltevuuden raja [°] (§3.1.1)</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="243"/>
-        <location filename="../algorithms/standstoroad.py" line="689"/>
         <source>Forwarding routes</source>
-        <translation type="unfinished"></translation>
+        <translation>Kuljetusreitit</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="245"/>
         <source>Stands with forwarding distance</source>
-        <translation type="unfinished"></translation>
+        <translation>Kuviot kuljetusmatkoineen</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="247"/>
-        <location filename="../algorithms/standstoroad.py" line="691"/>
         <source>Landings</source>
-        <translation type="unfinished"></translation>
+        <translation>Varastopaikat</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="248"/>
         <source>Number of stands</source>
-        <translation type="unfinished"></translation>
+        <translation>Kuvioiden määrä</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="249"/>
         <source>Number of stands with a route</source>
-        <translation type="unfinished"></translation>
+        <translation>Kuvioita, joilla on reitti</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="251"/>
         <source>Mean forwarding distance of the reachable stands [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>Saavutettavien kuvioiden keskimääräinen kuljetusmatka [m]</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="252"/>
         <source>Mean one-way driving time [s]</source>
-        <translation type="unfinished"></translation>
+        <translation>Keskimääräinen yhdensuuntainen ajoaika [s]</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="254"/>
         <source>Weight-weighted mean forwarding distance [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>Painolla painotettu keskimääräinen kuljetusmatka [m]</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="264"/>
         <source>ROAD_FILTER: {0}</source>
-        <translation type="unfinished"></translation>
+        <translation>ROAD_FILTER: {0}</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="338"/>
         <source>{0} road cells on the DEM grid, {1} of them passable (landing candidates).</source>
-        <translation type="unfinished"></translation>
+        <translation>Korkeusmallin hilalla {0} tiesolua, joista {1} ajettavia (varastopaikkaehdokkaita).</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="358"/>
         <source>haulage centre outside the DEM</source>
-        <translation type="unfinished"></translation>
+        <translation>kuljetuskeskipiste korkeusmallin ulkopuolella</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="364"/>
         <source>haulage centre {0}</source>
-        <translation type="unfinished"></translation>
+        <translation>kuljetuskeskipiste: {0}</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="369"/>
         <source>no road cell within the DEM</source>
-        <translation type="unfinished"></translation>
+        <translation>korkeusmallin alueella ei ole tiesolua</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="370"/>
         <source>every road cell is no-go in the cost surface</source>
-        <translation type="unfinished"></translation>
+        <translation>jokainen tiesolu on kustannuspinnassa ajokelvoton</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="376"/>
         <source>Accumulating the cost to the roads from {0} road cells ({1} neighbours, {2})…</source>
-        <translation type="unfinished"></translation>
+        <translation>Kerrytetään kustannusta teille {0} tiesolusta ({1} naapuria, {2})…</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="389"/>
         <source>no passable route to any road: the stand is cut off by no-go terrain</source>
-        <translation type="unfinished"></translation>
+        <translation>ei ajettavaa reittiä millekään tielle: ajokelvoton maasto eristää kuvion</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="417"/>
         <source>{0} of {1} stands reach a road; mean forwarding distance {2:.0f} m; {3} landings.</source>
-        <translation type="unfinished"></translation>
+        <translation>{0}/{1} kuviota pääsee tielle; keskimääräinen kuljetusmatka {2:.0f} m; {3} varastopaikkaa.</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="421"/>
         <source>Stand {0}: not reachable — {1}</source>
-        <translation type="unfinished"></translation>
+        <translation>Kuvio {0}: ei saavutettavissa — {1}</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="429"/>
         <source>ROADS: the vector layer could not be read.</source>
-        <translation type="unfinished"></translation>
+        <translation>ROADS: vektoritasoa ei voitu lukea.</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="431"/>
         <source>ROADS: the vector layer has no valid CRS.</source>
-        <translation type="unfinished"></translation>
+        <translation>ROADS: vektoritasolla ei ole kelvollista koordinaattijärjestelmää.</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="451"/>
         <source>ROADS: feature {0} cannot be reprojected to the DEM CRS: {1}</source>
-        <translation type="unfinished"></translation>
+        <translation>ROADS: kohdetta {0} ei voi projisoida korkeusmallin koordinaattijärjestelmään: {1}</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="455"/>
         <source>ROADS: the filter {0} selects no road (of {1} features). Loosen the expression.</source>
-        <translation type="unfinished"></translation>
+        <translation>ROADS: suodatin {0} ei valitse yhtään tietä ({1} kohteesta). Väljennä lauseketta.</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="457"/>
         <source>ROADS: the layer has no road lines.</source>
-        <translation type="unfinished"></translation>
+        <translation>ROADS: tasolla ei ole tieviivoja.</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="477"/>
         <location filename="../algorithms/standstoroad.py" line="480"/>
         <source>ROADS: no road lies within the DEM (check the layers' extents and CRS).</source>
-        <translation type="unfinished"></translation>
+        <translation>ROADS: yksikään tie ei ole korkeusmallin alueella (tarkista tasojen laajuudet ja koordinaattijärjestelmät).</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="487"/>
         <source>STANDS: the vector layer could not be read.</source>
-        <translation type="unfinished"></translation>
+        <translation>STANDS: vektoritasoa ei voitu lukea.</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="489"/>
         <source>STANDS: the vector layer has no valid CRS.</source>
-        <translation type="unfinished"></translation>
+        <translation>STANDS: vektoritasolla ei ole kelvollista koordinaattijärjestelmää.</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="496"/>
         <source>STAND_ID_FIELD: STANDS has no field '{0}'.</source>
-        <translation type="unfinished"></translation>
+        <translation>STAND_ID_FIELD: STANDS-tasolla ei ole kenttää '{0}'.</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="501"/>
         <source>WEIGHT_FIELD: STANDS has no field '{0}'.</source>
-        <translation type="unfinished"></translation>
+        <translation>WEIGHT_FIELD: STANDS-tasolla ei ole kenttää '{0}'.</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="517"/>
         <source>the stand has no geometry</source>
-        <translation type="unfinished"></translation>
+        <translation>kuviolla ei ole geometriaa</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="524"/>
         <source>cannot reproject the stand to the DEM CRS: {0}</source>
-        <translation type="unfinished"></translation>
+        <translation>kuviota ei voi projisoida korkeusmallin koordinaattijärjestelmään: {0}</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="532"/>
         <source>invalid geometry that cannot be repaired</source>
-        <translation type="unfinished"></translation>
+        <translation>virheellinen geometria, jota ei voi korjata</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="535"/>
         <source>Stand {0}: invalid geometry repaired (makeValid).</source>
-        <translation type="unfinished"></translation>
+        <translation>Kuvio {0}: virheellinen geometria korjattu (makeValid).</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="540"/>
         <source>STANDS: the layer has no features.</source>
-        <translation type="unfinished"></translation>
+        <translation>STANDS: tasolla ei ole kohteita.</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="584"/>
         <source>CENTRE volume_weighted without VOLUME_RASTER: the cells are weighted by area.</source>
-        <translation type="unfinished"></translation>
+        <translation>CENTRE volume_weighted ilman VOLUME_RASTER-rasteria: solut painotetaan pinta-alalla.</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="592"/>
         <source>Stand {0}: no weighted cell centre inside; using a point on its surface.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kuvio {0}: painotettu keskipiste ei ole kuvion sisällä; käytetään kuvion pinnalla olevaa pistettä.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="687"/>
-        <source>Stands (forwarding distance)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../algorithms/standstoroad.py" line="710"/>
+        <source>forwarding distance {0}–{1} m</source>
+        <translation>kuljetusmatka {0}–{1} m</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/standstoroad.py" line="710"/>
+        <source>forwarding distance ≥ {0} m</source>
+        <translation>kuljetusmatka ≥ {0} m</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/standstoroad.py" line="718"/>
+        <source>no route to a road</source>
+        <translation>ei reittiä tielle</translation>
     </message>
     <message>
         <location filename="../algorithms/styling.py" line="93"/>
