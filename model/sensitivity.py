@@ -348,13 +348,14 @@ def _base_elasticity(x, y, x0, y0) -> float:
 
 def sensitivity_table(machine: Machine, soils: SoilTable, cond: BaseCondition, names: Sequence[str],
                       range_pct: float = 50.0, steps: int = 5, values: Optional[Dict[str, Sequence[float]]] = None,
-                      params: ModelParameters = DEFAULTS) -> List[dict]:
+                      params: ModelParameters = DEFAULTS, notes: Optional[List[str]] = None) -> List[dict]:
     """Rows of the sensitivity table (one per parameter and value, the base value included).
 
     Columns: parameter, value, change_pct, every :data:`OUTPUTS` response, go, reason,
     elasticity (of ``cost_kj_per_100m``) and ``elasticity_<output>`` for every response.
     Raises :class:`SensitivityError` naming the parameter for values outside its domain
-    or a machine the values make invalid.
+    or a machine that user ``values`` make invalid; sweep values that make the machine
+    invalid (e.g. a tyre diameter below its breadth) are left out and described in ``notes``.
     """
     from .machine_io import problems as machine_problems
 
@@ -374,18 +375,25 @@ def sensitivity_table(machine: Machine, soils: SoilTable, cond: BaseCondition, n
         if bad:
             where = "VALUES" if name in values else "RANGE_PCT"
             raise SensitivityError(f"{where}: " + " ".join(bad), name)
-        outs = []
+        outs, kept = [], []
         for x in xs:
             m, s, c = apply_value(name, x, machine, soils, cond)
             if name in _MACHINE_FIELDS:
                 found = machine_problems(m)
-                if found:
-                    raise SensitivityError(f"{name} = {x:g} makes the machine invalid: {' '.join(found)}", name)
+                if found and name in values:
+                    raise SensitivityError(f"VALUES: {name} = {x:g} makes the machine invalid: {' '.join(found)}",
+                                           name)
+                if found:  # a default sweep value outside the machine's valid range: left out, noted
+                    if notes is not None:
+                        notes.append(f"{name} = {x:g} left out: {' '.join(found)}")
+                    continue
             outs.append(scenario_outputs(m, s, c, params))
+            kept.append(x)
+        xs = kept
         i0 = xs.index(x0)
         for x, o in zip(xs, outs):
             row = {"parameter": name, "value": x,
-                   "change_pct": 100.0 * (x - x0) / x0 if x0 != 0 else math.nan}
+                   "change_pct": 0.0 if x == x0 else (100.0 * (x - x0) / x0 if x0 != 0 else math.nan)}
             row.update({k: o[k] for k in OUTPUTS})
             row["go"] = o["go"]
             row["reason"] = o["reason"]

@@ -149,6 +149,18 @@ def test_unknown_soil_code(soils):
     assert err.value.parameter == "SOIL_CODE"
 
 
+def test_invalid_sweep_values_left_out(soils):
+    # 710 mm tyre, d = 1.31 m: −50 % gives d = 0.655 m < b → left out with a note; user values fail
+    notes = []
+    rows = sensitivity_table(Machine(), soils, BaseCondition(SAND), ["TYRE_DIAMETER_M"], notes=notes)
+    values = [r["value"] for r in rows]
+    assert min(values) > 0.71 and 1.31 in values and max(values) == pytest.approx(1.965)
+    assert notes and "TYRE_DIAMETER_M = 0.655 left out" in notes[0]
+    with pytest.raises(SensitivityError, match="VALUES: TYRE_DIAMETER_M = 0.6 makes the machine invalid"):
+        sensitivity_table(Machine(), soils, BaseCondition(SAND), ["TYRE_DIAMETER_M"],
+                          values={"TYRE_DIAMETER_M": [0.6]})
+
+
 def test_parse_values_spec():
     spec = parse_values_spec("INFLATION_PRESSURE_KPA=200,300,400; slope_deg=-10,0,10")
     assert spec == {"INFLATION_PRESSURE_KPA": [200, 300, 400], "SLOPE_DEG": [-10, 0, 10]}
