@@ -703,9 +703,10 @@ def stands_style(layer):
     from qgis.core import QgsFillSymbol, QgsRuleBasedRenderer
 
     root = QgsRuleBasedRenderer.Rule(None)
-    classes = ((0, 200, "#edf8e9"), (200, 400, "#bae4b3"), (400, 700, "#74c476"), (700, 1e12, "#238b45"))
+    classes = ((0, 200, "237,248,233,110"), (200, 400, "186,228,179,110"), (400, 700, "116,196,118,110"),
+               (700, 1e12, "35,139,69,110"))
     for lo, hi, colour in classes:
-        sym = QgsFillSymbol.createSimple({"color": colour + "80", "outline_color": "#1b4d1b", "outline_width": "0.3"})
+        sym = QgsFillSymbol.createSimple({"color": colour, "outline_color": "#1b4d1b", "outline_width": "0.3"})
         label = tr("forwarding distance {0}–{1} m").format(lo, hi) if hi < 1e11 else tr(
             "forwarding distance ≥ {0} m").format(lo)
         root.appendChild(QgsRuleBasedRenderer.Rule(

@@ -263,7 +263,7 @@ def _temperature_rows(rng) -> List[Tuple[str, float, float]]:
     seasonal = 5.0 - 12.0 * np.cos(2.0 * math.pi * (doy - 97.0) / 365.0)  # coldest ≈ 20 January
     weather = ndimage.gaussian_filter1d(rng.standard_normal(days), sigma=2.0) * 7.0
     temp = np.round(seasonal + weather, 1)
-    precip_mm = np.where(rng.uniform(size=days) < 0.4, rng.gamma(1.5, 2.2, days), 0.0)
+    precip_mm = np.where(rng.uniform(size=days) < 0.4, rng.gamma(1.5, 1.4, days), 0.0)
     snow_mm = 0.0
     snow = np.empty(days)
     for k in range(days):  # a 230-day water balance, sequential by nature
