@@ -155,3 +155,35 @@ def test_qgis_process_frostdepth(qgis_process, tmp_path, soil):
     frost, _, _ = _read(res["results"]["OUTPUT_FROST_DEPTH"])
     assert frost[0, 0] == pytest.approx(0.98345, abs=1e-4)
     assert (tmp_path / "season.csv").exists()
+
+
+def test_frost_raster_feeds_costsurface(run_alg, tmp_path):
+    """The modeller chain of issue 6: frostdepth's OUTPUT_FROST_DEPTH → costsurface's FROST_DEPTH_RASTER."""
+    soil = _soil_raster(tmp_path / "soil.tif", [[PEAT, PEAT], [PEAT, PEAT]])
+    dem = tmp_path / "dem.tif"
+    ds = gdal.GetDriverByName("GTiff").Create(str(dem), 2, 2, 1, gdal.GDT_Float32)
+    ds.SetGeoTransform((500000.0, 10.0, 0.0, 7000000.0, 0.0, -10.0))
+    srs = osr.SpatialReference()
+    srs.ImportFromEPSG(3067)
+    ds.SetProjection(srs.ExportToWkt())
+    ds.GetRasterBand(1).WriteArray(np.full((2, 2), 100.0, np.float32))
+    ds = None
+    temps = _series_csv(tmp_path / "t.csv", [-10.0] * 30)
+    frost = run_alg("frostdepth", {"SOIL": soil, "TEMPERATURES": temps,
+                                   "OUTPUT_FROST_DEPTH": str(tmp_path / "frost.tif"),
+                                   "OUTPUT_THAW_DEPTH": str(tmp_path / "thaw.tif")})["OUTPUT_FROST_DEPTH"]
+    common = {"DEM": str(dem), "SOIL": soil, "PRESET": "jd1110d"}
+    thawed = run_alg("costsurface", {**common, "OUTPUT_RESISTANCE": str(tmp_path / "r0.tif"),
+                                     "OUTPUT_FRICTION": str(tmp_path / "f0.tif"),
+                                     "OUTPUT_REASON": str(tmp_path / "n0.tif")})
+    frozen = run_alg("costsurface", {**common, "FROST_DEPTH_RASTER": frost,
+                                     "OUTPUT_RESISTANCE": str(tmp_path / "r1.tif"),
+                                     "OUTPUT_FRICTION": str(tmp_path / "f1.tif"),
+                                     "OUTPUT_REASON": str(tmp_path / "n1.tif")})
+    reason0, _, _ = _read(thawed["OUTPUT_REASON"])
+    reason1, _, _ = _read(frozen["OUTPUT_REASON"])
+    assert np.all(reason0 != 0)  # unfrozen peat does not carry a loaded forwarder
+    assert np.all(reason1 == 0)  # 0.6·√7200 = 51 cm of frost does (eq 3.22-3.23)
+    res1, _, _ = _read(frozen["OUTPUT_RESISTANCE"])
+    # frozen ground: μ_R = 0.06 for every wheel → F_b = 0.06·W = 0.06·(20467+8500+1753)·9.81/1000 = 18.08 kN
+    assert np.allclose(res1, 0.06 * (20467 + 8500 + 1753) * 9.81 / 1000, rtol=1e-4)
