@@ -139,15 +139,15 @@ def run_season(qp: QgisProcess, season: str, area: dict, meta: dict, out_dir: Pa
     }
     result = {"season": season, "conditions": cond, "paths": p, "seconds": {}}
     if use_model:
+        last_day = _series(area["temperatures"])[-1][0]
         params = dict(common_cs)
-        params.update({k: v for k, v in common_sr.items() if k not in ("DEM",)})
-        params.update({"TEMPERATURES": area["temperatures"], "DATE": cond["date"] or meta["seasons"]["winter"],
-                       "FROZEN": "false" if season == "summer" else "true",
-                       "terrainmobility:OUTPUT_ROUTES": p["routes"], "terrainmobility:OUTPUT_STANDS": p["stands"],
-                       "terrainmobility:OUTPUT_LANDINGS": p["landings"],
-                       "terrainmobility:OUTPUT_RESISTANCE": p["resistance"],
-                       "terrainmobility:OUTPUT_REASON": p["reason"]})
-        r = qp.run(str(MODEL), model_parameters(params), log)
+        params.update({k: v for k, v in common_sr.items() if k in ("STANDS", "STAND_ID_FIELD", "WEIGHT_FIELD",
+                                                                   "ROADS", "ROAD_FILTER")})
+        params.update({"TEMPERATURES": area["temperatures"], "DATE": cond["date"] or last_day,
+                       "standstoroad:routes": p["routes"], "standstoroad:stands": p["stands"],
+                       "standstoroad:landings": p["landings"], "costsurface:resistance": p["resistance"],
+                       "costsurface:reason": p["reason"], "frostdepth:frost_depth": p["frost_depth"]})
+        r = qp.run(str(MODEL), params, log)
         result["seconds"]["model"] = r["_seconds"]
         result["numbers"] = _model_numbers(p["stands"])
         return result
@@ -175,11 +175,6 @@ def run_season(qp: QgisProcess, season: str, area: dict, meta: dict, out_dir: Pa
     result["numbers"] = {k: res.get(k) for k in ("STANDS_TOTAL", "STANDS_REACHABLE", "MEAN_FORWARDING_DISTANCE_M",
                                                   "MEAN_TIME_S", "WEIGHTED_MEAN_FORWARDING_DISTANCE_M")}
     return result
-
-
-def model_parameters(params: dict) -> dict:
-    """Model inputs are named by the model's parameter names (see resources/models/stands_to_road.model3)."""
-    return params
 
 
 def _model_numbers(stands_gpkg: str) -> dict:
