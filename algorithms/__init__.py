@@ -5,10 +5,12 @@ from .frostdepth import FrostDepthAlgorithm
 from .icebearing import IceBearingAlgorithm
 from .machinereport import MachineReportAlgorithm
 from .sensitivity import SensitivityAlgorithm
+from .standstoroad import StandsToRoadAlgorithm
 
 ALGORITHMS = [
     MachineReportAlgorithm,
     CostSurfaceAlgorithm,
+    StandsToRoadAlgorithm,
     FrostDepthAlgorithm,
     IceBearingAlgorithm,
     SensitivityAlgorithm,
