@@ -46,6 +46,7 @@ from qgis.core import (
     QgsPointXY,
     QgsProcessing,
     QgsProcessingException,
+    QgsProcessingFeatureSource,
     QgsProcessingOutputNumber,
     QgsProcessingParameterDefinition,
     QgsProcessingParameterEnum,
@@ -441,7 +442,7 @@ class StandsToRoadAlgorithm(TerrainMobilityAlgorithm):
             request.setExpressionContext(ectx)
         ct = QgsCoordinateTransform(source.sourceCrs(), dem_crs, context.transformContext())
         rows = []
-        for f in source.getFeatures(request):
+        for f in source.getFeatures(request, QgsProcessingFeatureSource.FlagSkipGeometryValidityChecks):
             if not f.hasGeometry() or f.geometry().isEmpty():
                 continue
             g = QgsGeometry(f.geometry())
@@ -501,7 +502,8 @@ class StandsToRoadAlgorithm(TerrainMobilityAlgorithm):
                 self.fail(tr("WEIGHT_FIELD: STANDS has no field '{0}'.").format(name))
         ct = QgsCoordinateTransform(source.sourceCrs(), dem_crs, context.transformContext())
         stands = []
-        for f in source.getFeatures():
+        # invalid geometries are repaired below (makeValid), not refused by Processing's check
+        for f in source.getFeatures(QgsFeatureRequest(), QgsProcessingFeatureSource.FlagSkipGeometryValidityChecks):
             sid = f.attribute(id_idx) if id_idx >= 0 else f.id()
             if sid is None or sid == NULL:
                 sid = f.id()
@@ -662,7 +664,7 @@ class StandsToRoadAlgorithm(TerrainMobilityAlgorithm):
                 continue
             pts = [QgsPoint(*cell_centre(rr, cc, gt)) for rr, cc in r["path"]]
             if len(pts) == 1:
-                pts.append(QgsPoint(pts[0]))
+                pts.append(QgsPoint(pts[0].x(), pts[0].y()))
             line = QgsFeature(rf)
             line.setGeometry(QgsGeometry(QgsLineString(pts)))
             line.setAttributes([st["id"], r["landing"]] + [float(r[k]) for k in ROUTE_STAT_FIELDS]

@@ -374,6 +374,8 @@ def generate(out_dir: str, size: Tuple[int, int] = (400, 500), cell: float = 10.
             "development_class": dev,
             "area_ha": float(np.round(area_ha, 2)),
         }))
+    if any(g.GetGeometryType() != ogr.wkbPolygon for g, _ in stand_feats):
+        stand_feats = [(ogr.ForceToMultiPolygon(g), a) for g, a in stand_feats]
     road_feats = [(_line(area_to_xy([(pu * su, pv * sv) for pu, pv in verts])),
                    {"road_id": rid, "road_class": rclass, "name": name, "surface": surface})
                   for rid, rclass, name, surface, verts in _ROADS]
