@@ -1,0 +1,76 @@
+"""The demo command and the shipped model, headless: every promised file is produced."""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+from osgeo import ogr
+
+from terrain_mobility.resources import sample_area
+
+ROOT = Path(__file__).resolve().parents[2]
+MODEL = ROOT / "resources" / "models" / "stands_to_road.model3"
+SMALL = (120, 150)
+
+
+def _count(path, layer=None):
+    ds = ogr.Open(str(path))
+    lyr = ds.GetLayerByName(layer) if layer else ds.GetLayer(0)
+    return lyr.GetFeatureCount(), [f.items() for f in lyr]
+
+
+def test_model_runs_headless(qgis_process, tmp_path):
+    a = sample_area.generate(str(tmp_path / "area"), size=SMALL)
+    with open(a["metadata"], encoding="utf-8") as fh:
+        winter = json.load(fh)["seasons"]["winter"]
+    out = {k: str(tmp_path / f"{k}.{ext}") for k, ext in (
+        ("routes", "gpkg"), ("stands", "gpkg"), ("landings", "gpkg"), ("resistance", "tif"), ("reason", "tif"),
+        ("frost", "tif"))}
+    res = qgis_process(str(MODEL), {
+        "DEM": a["dem"], "SOIL": a["soil"], "TEMPERATURES": a["temperatures"], "DATE": winter,
+        "SNOW_DEPTH_M": 0.3, "WATER": a["water"], "ICE_BLUE_CM": 45, "ICE_SNOW_CM": 20, "THAW_DAYS": 0,
+        "AIR_TEMP_C": -5, "STANDS": a["stands"], "STAND_ID_FIELD": "stand_id", "WEIGHT_FIELD": "volume_m3",
+        "ROADS": a["roads"], "ROAD_FILTER": '"road_class" >= 6', "PRESET": "jd1110d",
+        "standstoroad:routes": out["routes"], "standstoroad:stands": out["stands"],
+        "standstoroad:landings": out["landings"], "costsurface:resistance": out["resistance"],
+        "costsurface:reason": out["reason"], "frostdepth:frost_depth": out["frost"],
+    })
+    for path in out.values():
+        assert os.path.exists(path), path
+    n_in, _ = _count(a["gpkg"], "stands")
+    n_out, stands = _count(out["stands"])
+    assert n_out == n_in
+    n_routes, _ = _count(out["routes"])
+    assert n_routes == sum(1 for s in stands if s["reachable"] == "yes") > 0
+    assert set(res["results"]) >= {"standstoroad:routes", "standstoroad:stands", "standstoroad:landings"}
+
+
+def test_demo_command_produces_all_files(tmp_path):
+    env = {"HOME": str(tmp_path), "PATH": f"{ROOT / '.venv' / 'bin'}:/usr/bin:/bin", "QT_QPA_PLATFORM": "offscreen",
+           "XDG_RUNTIME_DIR": str(tmp_path)}
+    out = tmp_path / "demo"
+    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "demo.py"), "--out", str(out), "--size",
+                           str(SMALL[0]), str(SMALL[1])], env=env, capture_output=True, text=True, timeout=900)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    assert "Season what-if" in proc.stdout
+    for season in ("summer", "winter", "spring"):
+        assert season in proc.stdout
+        for name in ("resistance.tif", "friction.tif", "reason.tif", "routes.gpkg", "stands.gpkg", "landings.gpkg"):
+            assert (out / season / name).exists(), f"{season}/{name}"
+    for season in ("winter", "spring"):
+        assert (out / season / "frost_depth.tif").exists()
+    for name in ("dem.tif", "soil.tif", "volume.tif", "sample_area.gpkg", "temperatures.csv"):
+        assert (out / "area" / name).exists(), name
+    ds = ogr.Open(str(out / "results.gpkg"))
+    names = {ds.GetLayer(i).GetName() for i in range(ds.GetLayerCount())}
+    assert names == {f"{k}_{s}" for k in ("routes", "stands", "landings") for s in ("summer", "winter", "spring")}
+    for png in ("map.png", "map_winter.png", "map_spring.png"):
+        p = out / png
+        assert p.exists() and 20_000 < p.stat().st_size < 500_000, png
+        assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    summary = json.loads((out / "summary.json").read_text())
+    assert [s["season"] for s in summary] == ["summer", "winter", "spring"]
+    for s in summary:
+        assert 0 <= s["numbers"]["STANDS_REACHABLE"] <= s["numbers"]["STANDS_TOTAL"] > 0
