@@ -137,6 +137,21 @@ def read(path, band=1):
     return np.where(arr == nd, np.nan, arr)
 
 
+def error_of(run_alg, alg_id, p, feedback=None) -> str:
+    """The message of the QgsProcessingException a run raises.
+
+    The exception and its traceback are dropped here on purpose: a traceback kept alive
+    (as pytest's raises() does) holds processing.run's context, feedback and algorithm in a
+    reference cycle, and the cyclic garbage collector then frees the QGIS objects in an
+    arbitrary order; this crashed the interpreter at the end of some sessions.
+    """
+    try:
+        run_alg(alg_id, p, feedback=feedback)
+    except QgsProcessingException as exc:
+        return str(exc)
+    raise AssertionError(f"{alg_id} did not fail")
+
+
 def n_gamma(phi):
     return 0.0488 * phi**3 - 3.6055 * phi**2 + 90.9482 * phi - 760.7648  # eq 3.12
 
@@ -323,8 +338,7 @@ def test_cancel_leaves_no_output(run_alg, data):
     p = params(data, BLOCK_ROWS=1, **{n: str(t / f"{n}.tif") for n in (
         "OUTPUT_RESISTANCE", "OUTPUT_FRICTION", "OUTPUT_REASON", "OUTPUT_SAFE_LOAD", "OUTPUT_CHAINS",
         "OUTPUT_ROLLING_COEFF", "OUTPUT_SINKAGE", "OUTPUT_DISADVANTAGE")})
-    with pytest.raises(QgsProcessingException, match="(?i)cancel"):
-        run_alg("costsurface", p, feedback=CancelAfter(4))
+    assert "cancel" in error_of(run_alg, "costsurface", p, feedback=CancelAfter(4)).lower()
     assert os.listdir(t) == []
 
 
@@ -336,9 +350,8 @@ def test_unknown_soil_codes_listed(run_alg, data):
     soil = soil_array()
     soil[0, 0], soil[5, 3], soil[2, 6] = 77, 99, 55  # 55 lies under the lake: ignored
     path = make_raster(data["tmp"] / "bad_soil.tif", soil, nodata=0)
-    with pytest.raises(QgsProcessingException) as err:
-        run_alg("costsurface", params(data, SOIL=path, BLOCK_ROWS=1))
-    assert "77, 99" in str(err.value) and "55" not in str(err.value)
+    msg = error_of(run_alg, "costsurface", params(data, SOIL=path, BLOCK_ROWS=1))
+    assert "77, 99" in msg and "55" not in msg
 
 
 @pytest.mark.parametrize("case, words", [
@@ -380,9 +393,7 @@ def test_bad_input_clear_error(run_alg, data, case, words):
     elif case == "bad_table":
         (t / "bad.csv").write_text("code,name\n1,x\n", encoding="utf-8")
         kw["SOIL_TABLE"] = str(t / "bad.csv")
-    with pytest.raises(QgsProcessingException) as err:
-        run_alg("costsurface", params(data, **kw))
-    assert words in str(err.value)
+    assert words in error_of(run_alg, "costsurface", params(data, **kw))
 
 
 def test_geographic_dem_reprojected_on_request(run_alg, data):
@@ -417,6 +428,10 @@ def test_outputs_styled_and_loaded(provider, data):
     res = QgsRasterLayer(out["OUTPUT_RESISTANCE"], "res")
     details[out["OUTPUT_RESISTANCE"]].postProcessor().postProcessLayer(res, context, QgsProcessingFeedback())
     assert isinstance(res.renderer(), QgsSingleBandPseudoColorRenderer)
+    # deterministic teardown: layers, then the context (points at the project), then the project
+    del layer, res, post, details
+    del context
+    del project
 
 
 def test_reason_legend_names_combinations():
