@@ -22,5 +22,9 @@ class TerrainMobilityProvider(QgsProcessingProvider):
     def loadAlgorithms(self):  # noqa: N802
         from .algorithms import ALGORITHMS
 
+        from .algorithms.models import load_models
+
         for cls in ALGORITHMS:
             self.addAlgorithm(cls())
+        for model in load_models():  # shipped graphical-modeller chains (resources/models)
+            self.addAlgorithm(model)
