@@ -3,13 +3,14 @@
 PYTHON ?= .venv/bin/python
 QGIS_ENV = env -u PYTHONPATH -u PYTHONHOME PATH=$(CURDIR)/.venv/bin:/usr/bin:/bin
 
-.PHONY: help translations translations-check package screenshots test demo
+.PHONY: help translations translations-check package screenshots docs test demo
 
 help:
 	@echo "make translations        extract tr() strings into i18n/*.ts, compile .qm (lrelease)"
 	@echo "make translations-check  fail if a source string is missing or untranslated"
 	@echo "make package             dist/terrain_mobility-<version>.zip, metadata validated"
 	@echo "make screenshots         Processing dialogs under Xvfb -> docs/img/dialog_<alg>.png"
+	@echo "make docs                docs/algorithms.md from the algorithms (help, parameters, legend)"
 	@echo "make test                scripts/test.sh (set-up, ruff, pytest)"
 	@echo "make demo                scripts/demo.sh"
 
@@ -25,6 +26,9 @@ package:
 
 screenshots:
 	$(QGIS_ENV) xvfb-run -a -s "-screen 0 1600x1200x24" $(PYTHON) scripts/screenshots.py
+
+docs:
+	$(QGIS_ENV) QT_QPA_PLATFORM=offscreen $(PYTHON) scripts/algorithm_docs.py
 
 test:
 	bash scripts/test.sh

@@ -11,7 +11,7 @@ A real ``QgsApplication`` with a GUI runs (under Xvfb, or any X display), Proces
 initialised, the plugin's provider registered, and the sample area (resources/sample_area.py)
 loaded into the project so the layer boxes show realistic layers.  Each dialog is
 ``processing.gui.AlgorithmDialog`` — the one the toolbox opens — grabbed to
-``<out>/dialog_<alg id>.png`` (kept under 200 kB by reducing colours if needed).  The script
+``<out>/dialog_<alg id>.png`` (256 colours, kept under 200 kB).  The script
 also prints, per dialog, the parameter widgets whose label text is cut off (wider than its
 label), so a check in CI can catch clipped labels.
 """
@@ -127,10 +127,9 @@ def _save(pixmap, path: Path) -> int:
     from qgis.PyQt.QtCore import Qt
     from qgis.PyQt.QtGui import QImage
 
-    pixmap.save(str(path), "PNG", 9)
-    if path.stat().st_size > MAX_BYTES:
-        image = pixmap.toImage().convertToFormat(QImage.Format_Indexed8, Qt.ThresholdDither | Qt.AvoidDither)
-        image.save(str(path), "PNG", 9)
+    # 256 colours are plenty for a dialog and keep the picture at a fifth of the size.
+    image = pixmap.toImage().convertToFormat(QImage.Format_Indexed8, Qt.ThresholdDither | Qt.AvoidDither)
+    image.save(str(path), "PNG", 9)
     return path.stat().st_size
 
 
