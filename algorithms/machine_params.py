@@ -121,10 +121,14 @@ def preset_help() -> str:
 def machine_help() -> str:
     return tr(
         "<h3>Machine</h3><p>Pick a <b>preset</b>, or a <b>machine file</b> (JSON written by "
-        "<i>Machine report</i>), then override any value: masses in kg, tyre breadth and diameter "
-        "in m, inflation pressure in kPa, engine power in kW (DIN or SAE rating). Values left empty "
-        "come from the preset or file. Tyre, pressure and wheel values apply to both bogies. "
-        "An unloaded machine (harvester) carries no load.</p><p>Presets:<br>{0}</p>"
+        "<i>Machine report</i>), then override any value: masses M_T, M_L, M_B in kg (wheel loads, "
+        "eq 2.1–2.3); wheels per bogie n_w (eq 2.1–2.2); tyre breadth b and diameter d in m (deflection, "
+        "contact pressure and area, eq 2.5–2.10; sinkage, eq 3.19; snow limit, §3.2.1); inflation "
+        "pressure p_i in kPa (eq 2.5); engine power in kW with its norm (DIN ×0.55, SAE ×0.50 gives "
+        "P_net, §2.1.5; power check, eq 2.11); width and height in m (passages, §2.1.3); ground "
+        "clearance in m (obstacles, §3.1.2); top speed in m/s. Values left empty come from the preset "
+        "or file. Tyre, pressure and wheel values apply to both bogies; WHEELS_REAR sets the rear "
+        "bogie alone. An unloaded machine (harvester) carries no load.</p><p>Presets:<br>{0}</p>"
     ).format(preset_help())
 
 
