@@ -70,7 +70,7 @@
     </message>
     <message>
         <location filename="../algorithms/costsurface.py" line="172"/>
-        <location filename="../algorithms/standstoroad.py" line="214"/>
+        <location filename="../algorithms/standstoroad.py" line="215"/>
         <source>DEM (metres, projected CRS): defines the grid</source>
         <translation>Korkeusmalli (metrit, tasokoordinaatisto): määrää hilan</translation>
     </message>
@@ -226,14 +226,14 @@
     <message>
         <location filename="../algorithms/costsurface.py" line="271"/>
         <location filename="../algorithms/soil_params.py" line="89"/>
-        <location filename="../algorithms/standstoroad.py" line="281"/>
+        <location filename="../algorithms/standstoroad.py" line="282"/>
         <source>{0}: the raster layer could not be read.</source>
         <translation>{0}: rasteritasoa ei voitu lukea.</translation>
     </message>
     <message>
         <location filename="../algorithms/costsurface.py" line="273"/>
         <location filename="../algorithms/soil_params.py" line="91"/>
-        <location filename="../algorithms/standstoroad.py" line="283"/>
+        <location filename="../algorithms/standstoroad.py" line="284"/>
         <source>{0}: only file rasters (GDAL) are supported, not '{1}'.</source>
         <translation>{0}: vain tiedostorasterit (GDAL) ovat tuettuja, ei '{1}'.</translation>
     </message>
@@ -244,7 +244,7 @@
     </message>
     <message>
         <location filename="../algorithms/costsurface.py" line="290"/>
-        <location filename="../algorithms/standstoroad.py" line="310"/>
+        <location filename="../algorithms/standstoroad.py" line="311"/>
         <source>DEM: {0}</source>
         <translation>Korkeusmalli: {0}</translation>
     </message>
@@ -258,7 +258,7 @@
         <location filename="../algorithms/costsurface.py" line="330"/>
         <location filename="../algorithms/costsurface.py" line="358"/>
         <location filename="../algorithms/frostdepth.py" line="376"/>
-        <location filename="../algorithms/standstoroad.py" line="381"/>
+        <location filename="../algorithms/standstoroad.py" line="382"/>
         <source>Canceled: no output written.</source>
         <translation>Keskeytetty: tuloksia ei kirjoitettu.</translation>
     </message>
@@ -684,6 +684,11 @@
         <translation>vuorokauden keskilämpötila [°C]</translation>
     </message>
     <message>
+        <location filename="../algorithms/help_text.py" line="15"/>
+        <source>&lt;h3&gt;No-go reason codes&lt;/h3&gt;&lt;p&gt;Bit flags: a cell that fails several limits holds their sum (e.g. 6 = bearing capacity 2 + snow 4); 0 is passable.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Ajokelvottomuuden syykoodit&lt;/h3&gt;&lt;p&gt;Bittiliput: solussa, joka ei täytä useaa rajaa, on niiden summa (esim. 6 = kantavuus 2 + lumi 4); 0 on ajettava.&lt;/p&gt;</translation>
+    </message>
+    <message>
         <location filename="../algorithms/icebearing.py" line="57"/>
         <source>air temperature {0:g} °C above +{1:g} °C: haulage on ice stops</source>
         <translation>ilman lämpötila {0:g} °C on yli +{1:g} °C: jäälläajo lopetetaan</translation>
@@ -888,23 +893,23 @@
     </message>
     <message>
         <location filename="../algorithms/machine_params.py" line="122"/>
-        <source>&lt;h3&gt;Machine&lt;/h3&gt;&lt;p&gt;Pick a &lt;b&gt;preset&lt;/b&gt;, or a &lt;b&gt;machine file&lt;/b&gt; (JSON written by &lt;i&gt;Machine report&lt;/i&gt;), then override any value: masses in kg, tyre breadth and diameter in m, inflation pressure in kPa, engine power in kW (DIN or SAE rating). Values left empty come from the preset or file. Tyre, pressure and wheel values apply to both bogies. An unloaded machine (harvester) carries no load.&lt;/p&gt;&lt;p&gt;Presets:&lt;br&gt;{0}&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;Kone&lt;/h3&gt;&lt;p&gt;Valitse &lt;b&gt;konemalli&lt;/b&gt; tai &lt;b&gt;konetiedosto&lt;/b&gt; (JSON, jonka &lt;i&gt;Koneraportti&lt;/i&gt; kirjoittaa) ja muuta tarvittaessa mitä tahansa arvoa: massat kg, renkaan leveys ja halkaisija m, täyttöpaine kPa, moottorin teho kW (DIN- tai SAE-teho). Tyhjiksi jätetyt arvot tulevat konemallista tai tiedostosta. Rengas-, paine- ja pyöräarvot koskevat molempia telejä. Kuormaamaton kone (hakkuukone) ei kanna kuormaa.&lt;/p&gt;&lt;p&gt;Konemallit:&lt;br&gt;{0}&lt;/p&gt;</translation>
+        <source>&lt;h3&gt;Machine&lt;/h3&gt;&lt;p&gt;Pick a &lt;b&gt;preset&lt;/b&gt;, or a &lt;b&gt;machine file&lt;/b&gt; (JSON written by &lt;i&gt;Machine report&lt;/i&gt;), then override any value: masses M_T, M_L, M_B in kg (wheel loads, eq 2.1–2.3); wheels per bogie n_w (eq 2.1–2.2); tyre breadth b and diameter d in m (deflection, contact pressure and area, eq 2.5–2.10; sinkage, eq 3.19; snow limit, §3.2.1); inflation pressure p_i in kPa (eq 2.5); engine power in kW with its norm (DIN ×0.55, SAE ×0.50 gives P_net, §2.1.5; power check, eq 2.11); width and height in m (passages, §2.1.3); ground clearance in m (obstacles, §3.1.2); top speed in m/s. Values left empty come from the preset or file. Tyre, pressure and wheel values apply to both bogies; WHEELS_REAR sets the rear bogie alone. An unloaded machine (harvester) carries no load.&lt;/p&gt;&lt;p&gt;Presets:&lt;br&gt;{0}&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Kone&lt;/h3&gt;&lt;p&gt;Valitse &lt;b&gt;konemalli&lt;/b&gt; tai &lt;b&gt;konetiedosto&lt;/b&gt; (JSON, jonka &lt;i&gt;Koneraportti&lt;/i&gt; kirjoittaa) ja muuta tarvittaessa mitä tahansa arvoa: massat M_T, M_L, M_B kg (pyöräkuormat, kaavat 2.1–2.3); pyöriä telissä n_w (kaavat 2.1–2.2); renkaan leveys b ja halkaisija d m (painuma, kosketuspaine ja -pinta-ala, kaavat 2.5–2.10; uppouma, kaava 3.19; lumiraja, §3.2.1); täyttöpaine p_i kPa (kaava 2.5); moottorin teho kW ja sen normi (DIN ×0,55, SAE ×0,50 antaa P_net:n, §2.1.5; tehoehto, kaava 2.11); leveys ja korkeus m (läpikulut, §2.1.3); maavara m (esteet, §3.1.2); suurin nopeus m/s. Tyhjiksi jätetyt arvot tulevat konemallista tai tiedostosta. Rengas-, paine- ja pyöräarvot koskevat molempia telejä; WHEELS_REAR asettaa vain takatelin. Kuormaamaton kone (hakkuukone) ei kanna kuormaa.&lt;/p&gt;&lt;p&gt;Konemallit:&lt;br&gt;{0}&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/machine_params.py" line="143"/>
+        <location filename="../algorithms/machine_params.py" line="147"/>
         <source>Machine preset '{0}' is unknown. Choose one of: {1}.</source>
         <translation>Konemallia '{0}' ei tunneta. Valitse jokin näistä: {1}.</translation>
     </message>
     <message>
-        <location filename="../algorithms/machine_params.py" line="151"/>
+        <location filename="../algorithms/machine_params.py" line="155"/>
         <source>MACHINE_FILE: {0}</source>
         <translation>MACHINE_FILE: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/machine_params.py" line="180"/>
+        <location filename="../algorithms/machine_params.py" line="184"/>
         <location filename="../algorithms/soil_params.py" line="113"/>
-        <location filename="../algorithms/standstoroad.py" line="292"/>
+        <location filename="../algorithms/standstoroad.py" line="293"/>
         <source>{0}: {1}</source>
         <translation>{0}: {1}</translation>
     </message>
@@ -1300,273 +1305,273 @@
         <translation>SOIL_VECTOR: yhdelläkään polygonilla ei ole maalajikoodia.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="168"/>
+        <location filename="../algorithms/standstoroad.py" line="169"/>
         <source>stands,forwarding,forwarding distance,landing,roadside,road,forest,haulage,route,least cost</source>
         <translation>kuvio,metsikkökuvio,lähikuljetus,kuljetusmatka,varastopaikka,tienvarsi,tie,metsä,reitti,stands,forwarding,forwarding distance,landing,roadside,road,forest,haulage,route,least cost</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="171"/>
+        <location filename="../algorithms/standstoroad.py" line="172"/>
         <source>Stands to road (forwarding routes and landings)</source>
         <translation>Kuviolta tielle (kuljetusreitit ja varastopaikat)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="174"/>
+        <location filename="../algorithms/standstoroad.py" line="175"/>
         <source>&lt;p&gt;For every tree stand (§4) the cheapest off-road route of the machine from the stand's haulage centre to the nearest reachable road cell (§5), on the cost surface of §7: moves priced by the route model of &lt;i&gt;Optimal route&lt;/i&gt; (slope resistance of table 3.1 in the direction of travel, F_b of the cells, lateral-inclination and power go/no-go per move).&lt;/p&gt;&lt;p&gt;One multi-source search runs from all road cells on the reversed graph, so each stand's cost is exact for travel &lt;b&gt;from the stand to the road&lt;/b&gt;, and the run time hardly grows with the number of stands.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Inputs&lt;/b&gt;: stand polygons (optional id field and volume/weight field), road lines with an optional filter expression for the roads that can take a landing (e.g. &lt;code&gt;"road_class" &amp;gt;= 5&lt;/code&gt;), the DEM (projected CRS), the RESISTANCE raster of &lt;i&gt;Cost surface&lt;/i&gt; (F_b, kN; nodata = no-go) and optionally its coefficient of disadvantage raster and its reason raster (to say why a stand's centre is no-go). The graphical-modeller model &lt;i&gt;Stands to road with season&lt;/i&gt; chains frost depth → cost surface → this algorithm.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Haulage centre&lt;/b&gt;: the polygon centroid (may fall outside a concave stand), a point guaranteed on the polygon, or the mean of the stand's cells weighted by the VOLUME_RASTER (m³/ha) — by cell area, i.e. the mean of the cell centres, when no volume raster is given.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Outputs&lt;/b&gt;: routes (one line per reachable stand, with the attributes of &lt;i&gt;Optimal route&lt;/i&gt;), the stands with forwarding distance (horizontal route length, m), surface distance, cost, energy, time, reachable yes/no and the reason, and the landings (one point per road cell that receives stands, with the number of stands, their ids, their summed weight and the road's attributes). Invalid geometries are repaired; multipart stands are one stand.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Jokaiselle metsikkökuviolle (§4) koneen edullisin maastoreitti kuvion kuljetuskeskipisteestä lähimpään saavutettavaan tiesoluun (§5) §7:n kustannuspinnalla: siirtymät hinnoitellaan &lt;i&gt;Optimaalisen reitin&lt;/i&gt; reittimallilla (taulukon 3.1 kaltevuusvastus ajosuunnassa, solujen F_b, sivukaltevuuden ja tehon ajettavuusehdot siirtymittäin).&lt;/p&gt;&lt;p&gt;Yksi monilähdehaku lähtee kaikista tiesoluista käännetyssä verkossa, joten kunkin kuvion kustannus on tarkka ajolle &lt;b&gt;kuviolta tielle&lt;/b&gt;, eikä ajoaika juuri kasva kuvioiden määrän mukana.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Syötteet&lt;/b&gt;: kuviopolygonit (valinnainen tunnuskenttä ja tilavuus-/painokenttä), tieviivat ja valinnainen suodatinlauseke teille, joille voi tehdä varastopaikan (esim. &lt;code&gt;"road_class" &amp;gt;= 5&lt;/code&gt;), korkeusmalli (tasokoordinaatisto), &lt;i&gt;Kustannuspinnan&lt;/i&gt; RESISTANCE-rasteri (F_b, kN; nodata = ajokelvoton) ja valinnaisesti sen haittakerroinrasteri ja syyrasteri (kertomaan, miksi kuvion keskipiste on ajokelvoton). Graafisen mallintajan malli &lt;i&gt;Stands to road with season&lt;/i&gt; ketjuttaa roudan syvyys → kustannuspinta → tämä algoritmi.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Kuljetuskeskipiste&lt;/b&gt;: polygonin painopiste (voi osua koveran kuvion ulkopuolelle), polygonin sisällä varmasti oleva piste tai kuvion solujen keskiarvo VOLUME_RASTER-rasterin (m³/ha) tilavuuksilla painotettuna — ilman tilavuusrasteria solujen pinta-alalla eli solujen keskipisteiden keskiarvo.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Tulokset&lt;/b&gt;: reitit (yksi viiva saavutettavaa kuviota kohti &lt;i&gt;Optimaalisen reitin&lt;/i&gt; ominaisuustiedoin), kuviot kuljetusmatkoineen (reitin vaakapituus, m), pintamatka, kustannus, energia, aika, saavutettavuus kyllä/ei ja syy, sekä varastopaikat (yksi piste jokaista kuvioita vastaanottavaa tiesolua kohti: kuvioiden määrä, niiden tunnukset, yhteenlaskettu paino ja tien ominaisuustiedot). Virheelliset geometriat korjataan; moniosainen kuvio on yksi kuvio.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="202"/>
+        <location filename="../algorithms/standstoroad.py" line="203"/>
         <source>Tree stands (polygons)</source>
         <translation>Metsikkökuviot (polygonit)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="204"/>
+        <location filename="../algorithms/standstoroad.py" line="205"/>
         <source>Stand id field (empty: feature id)</source>
         <translation>Kuviotunnuksen kenttä (tyhjä: kohteen id)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="207"/>
+        <location filename="../algorithms/standstoroad.py" line="208"/>
         <source>Volume / weight field (e.g. m³), summed per landing</source>
         <translation>Tilavuus- / painokenttä (esim. m³), summataan varastopaikoittain</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="210"/>
+        <location filename="../algorithms/standstoroad.py" line="211"/>
         <source>Roads (lines)</source>
         <translation>Tiet (viivat)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="212"/>
+        <location filename="../algorithms/standstoroad.py" line="213"/>
         <source>Roads that can take a landing (filter expression; empty: all)</source>
         <translation>Tiet, joille voi tehdä varastopaikan (suodatinlauseke; tyhjä: kaikki)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="216"/>
+        <location filename="../algorithms/standstoroad.py" line="217"/>
         <source>Horizontal resistance F_b [kN] (Cost surface output; nodata = no-go)</source>
         <translation>Vaakasuora kulkuvastus F_b [kN] (Kustannuspinnan tulos; nodata = ajokelvoton)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="218"/>
+        <location filename="../algorithms/standstoroad.py" line="219"/>
         <source>Coefficient of disadvantage raster (Cost surface output; nodata = forbidden)</source>
         <translation>Haittakerroinrasteri (Kustannuspinnan tulos; nodata = kielletty)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="220"/>
+        <location filename="../algorithms/standstoroad.py" line="221"/>
         <source>No-go reason raster (Cost surface output, for messages)</source>
         <translation>Ajokelvottomuuden syyrasteri (Kustannuspinnan tulos, ilmoituksia varten)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="225"/>
+        <location filename="../algorithms/standstoroad.py" line="226"/>
         <source>Growing stock raster [m³/ha] (for the volume-weighted centre)</source>
         <translation>Puustotilavuusrasteri [m³/ha] (tilavuuspainotettua keskipistettä varten)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="226"/>
+        <location filename="../algorithms/standstoroad.py" line="227"/>
         <source>Haulage centre of a stand</source>
         <translation>Kuvion kuljetuskeskipiste</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="230"/>
+        <location filename="../algorithms/standstoroad.py" line="231"/>
         <source>Moves: 8 neighbours or 16 (with knight moves)</source>
         <translation>Siirtymät: 8 naapuria tai 16 (ratsun siirrot mukana)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="234"/>
+        <location filename="../algorithms/standstoroad.py" line="235"/>
         <source>Cost to minimise: energy (kJ) or time (s)</source>
         <translation>Minimoitava kustannus: energia (kJ) tai aika (s)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="239"/>
+        <location filename="../algorithms/standstoroad.py" line="240"/>
         <source>Lateral inclination limit [°] (§3.1.1)</source>
         <translation>Sivukaltevuuden raja [°] (§3.1.1)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="243"/>
+        <location filename="../algorithms/standstoroad.py" line="244"/>
         <source>Forwarding routes</source>
         <translation>Kuljetusreitit</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="245"/>
+        <location filename="../algorithms/standstoroad.py" line="246"/>
         <source>Stands with forwarding distance</source>
         <translation>Kuviot kuljetusmatkoineen</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="247"/>
+        <location filename="../algorithms/standstoroad.py" line="248"/>
         <source>Landings</source>
         <translation>Varastopaikat</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="248"/>
+        <location filename="../algorithms/standstoroad.py" line="249"/>
         <source>Number of stands</source>
         <translation>Kuvioiden määrä</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="249"/>
+        <location filename="../algorithms/standstoroad.py" line="250"/>
         <source>Number of stands with a route</source>
         <translation>Kuvioita, joilla on reitti</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="251"/>
+        <location filename="../algorithms/standstoroad.py" line="252"/>
         <source>Mean forwarding distance of the reachable stands [m]</source>
         <translation>Saavutettavien kuvioiden keskimääräinen kuljetusmatka [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="252"/>
+        <location filename="../algorithms/standstoroad.py" line="253"/>
         <source>Mean one-way driving time [s]</source>
         <translation>Keskimääräinen yhdensuuntainen ajoaika [s]</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="254"/>
+        <location filename="../algorithms/standstoroad.py" line="255"/>
         <source>Weight-weighted mean forwarding distance [m]</source>
         <translation>Painolla painotettu keskimääräinen kuljetusmatka [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="264"/>
+        <location filename="../algorithms/standstoroad.py" line="265"/>
         <source>ROAD_FILTER: {0}</source>
         <translation>ROAD_FILTER: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="338"/>
+        <location filename="../algorithms/standstoroad.py" line="339"/>
         <source>{0} road cells on the DEM grid, {1} of them passable (landing candidates).</source>
         <translation>Korkeusmallin hilalla {0} tiesolua, joista {1} ajettavia (varastopaikkaehdokkaita).</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="358"/>
+        <location filename="../algorithms/standstoroad.py" line="359"/>
         <source>haulage centre outside the DEM</source>
         <translation>kuljetuskeskipiste korkeusmallin ulkopuolella</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="364"/>
+        <location filename="../algorithms/standstoroad.py" line="365"/>
         <source>haulage centre {0}</source>
         <translation>kuljetuskeskipiste: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="369"/>
+        <location filename="../algorithms/standstoroad.py" line="370"/>
         <source>no road cell within the DEM</source>
         <translation>korkeusmallin alueella ei ole tiesolua</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="370"/>
+        <location filename="../algorithms/standstoroad.py" line="371"/>
         <source>every road cell is no-go in the cost surface</source>
         <translation>jokainen tiesolu on kustannuspinnassa ajokelvoton</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="376"/>
+        <location filename="../algorithms/standstoroad.py" line="377"/>
         <source>Accumulating the cost to the roads from {0} road cells ({1} neighbours, {2})…</source>
         <translation>Kerrytetään kustannusta teille {0} tiesolusta ({1} naapuria, {2})…</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="389"/>
+        <location filename="../algorithms/standstoroad.py" line="390"/>
         <source>no passable route to any road: the stand is cut off by no-go terrain</source>
         <translation>ei ajettavaa reittiä millekään tielle: ajokelvoton maasto eristää kuvion</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="417"/>
+        <location filename="../algorithms/standstoroad.py" line="418"/>
         <source>{0} of {1} stands reach a road; mean forwarding distance {2:.0f} m; {3} landings.</source>
         <translation>{0}/{1} kuviota pääsee tielle; keskimääräinen kuljetusmatka {2:.0f} m; {3} varastopaikkaa.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="421"/>
+        <location filename="../algorithms/standstoroad.py" line="422"/>
         <source>Stand {0}: not reachable — {1}</source>
         <translation>Kuvio {0}: ei saavutettavissa — {1}</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="429"/>
+        <location filename="../algorithms/standstoroad.py" line="430"/>
         <source>ROADS: the vector layer could not be read.</source>
         <translation>ROADS: vektoritasoa ei voitu lukea.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="431"/>
+        <location filename="../algorithms/standstoroad.py" line="432"/>
         <source>ROADS: the vector layer has no valid CRS.</source>
         <translation>ROADS: vektoritasolla ei ole kelvollista koordinaattijärjestelmää.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="451"/>
+        <location filename="../algorithms/standstoroad.py" line="452"/>
         <source>ROADS: feature {0} cannot be reprojected to the DEM CRS: {1}</source>
         <translation>ROADS: kohdetta {0} ei voi projisoida korkeusmallin koordinaattijärjestelmään: {1}</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="455"/>
+        <location filename="../algorithms/standstoroad.py" line="456"/>
         <source>ROADS: the filter {0} selects no road (of {1} features). Loosen the expression.</source>
         <translation>ROADS: suodatin {0} ei valitse yhtään tietä ({1} kohteesta). Väljennä lauseketta.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="457"/>
+        <location filename="../algorithms/standstoroad.py" line="458"/>
         <source>ROADS: the layer has no road lines.</source>
         <translation>ROADS: tasolla ei ole tieviivoja.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="477"/>
-        <location filename="../algorithms/standstoroad.py" line="480"/>
+        <location filename="../algorithms/standstoroad.py" line="478"/>
+        <location filename="../algorithms/standstoroad.py" line="481"/>
         <source>ROADS: no road lies within the DEM (check the layers' extents and CRS).</source>
         <translation>ROADS: yksikään tie ei ole korkeusmallin alueella (tarkista tasojen laajuudet ja koordinaattijärjestelmät).</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="487"/>
+        <location filename="../algorithms/standstoroad.py" line="488"/>
         <source>STANDS: the vector layer could not be read.</source>
         <translation>STANDS: vektoritasoa ei voitu lukea.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="489"/>
+        <location filename="../algorithms/standstoroad.py" line="490"/>
         <source>STANDS: the vector layer has no valid CRS.</source>
         <translation>STANDS: vektoritasolla ei ole kelvollista koordinaattijärjestelmää.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="496"/>
+        <location filename="../algorithms/standstoroad.py" line="497"/>
         <source>STAND_ID_FIELD: STANDS has no field '{0}'.</source>
         <translation>STAND_ID_FIELD: STANDS-tasolla ei ole kenttää '{0}'.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="501"/>
+        <location filename="../algorithms/standstoroad.py" line="502"/>
         <source>WEIGHT_FIELD: STANDS has no field '{0}'.</source>
         <translation>WEIGHT_FIELD: STANDS-tasolla ei ole kenttää '{0}'.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="517"/>
+        <location filename="../algorithms/standstoroad.py" line="519"/>
         <source>the stand has no geometry</source>
         <translation>kuviolla ei ole geometriaa</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="524"/>
+        <location filename="../algorithms/standstoroad.py" line="526"/>
         <source>cannot reproject the stand to the DEM CRS: {0}</source>
         <translation>kuviota ei voi projisoida korkeusmallin koordinaattijärjestelmään: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="532"/>
+        <location filename="../algorithms/standstoroad.py" line="534"/>
         <source>invalid geometry that cannot be repaired</source>
         <translation>virheellinen geometria, jota ei voi korjata</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="535"/>
+        <location filename="../algorithms/standstoroad.py" line="537"/>
         <source>Stand {0}: invalid geometry repaired (makeValid).</source>
         <translation>Kuvio {0}: virheellinen geometria korjattu (makeValid).</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="540"/>
+        <location filename="../algorithms/standstoroad.py" line="542"/>
         <source>STANDS: the layer has no features.</source>
         <translation>STANDS: tasolla ei ole kohteita.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="584"/>
+        <location filename="../algorithms/standstoroad.py" line="586"/>
         <source>CENTRE volume_weighted without VOLUME_RASTER: the cells are weighted by area.</source>
         <translation>CENTRE volume_weighted ilman VOLUME_RASTER-rasteria: solut painotetaan pinta-alalla.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="592"/>
+        <location filename="../algorithms/standstoroad.py" line="594"/>
         <source>Stand {0}: no weighted cell centre inside; using a point on its surface.</source>
         <translation>Kuvio {0}: painotettu keskipiste ei ole kuvion sisällä; käytetään kuvion pinnalla olevaa pistettä.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="710"/>
+        <location filename="../algorithms/standstoroad.py" line="712"/>
         <source>forwarding distance {0}–{1} m</source>
         <translation>kuljetusmatka {0}–{1} m</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="710"/>
+        <location filename="../algorithms/standstoroad.py" line="712"/>
         <source>forwarding distance ≥ {0} m</source>
         <translation>kuljetusmatka ≥ {0} m</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="718"/>
+        <location filename="../algorithms/standstoroad.py" line="720"/>
         <source>no route to a road</source>
         <translation>ei reittiä tielle</translation>
     </message>
@@ -1634,6 +1639,10 @@
         <location filename="../model/reasons.py" line="30"/>
         <source>machine too wide or high for passage</source>
         <translation>kone liian leveä tai korkea läpikulkuun</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Machine&lt;/h3&gt;&lt;p&gt;Pick a &lt;b&gt;preset&lt;/b&gt;, or a &lt;b&gt;machine file&lt;/b&gt; (JSON written by &lt;i&gt;Machine report&lt;/i&gt;), then override any value: masses in kg, tyre breadth and diameter in m, inflation pressure in kPa, engine power in kW (DIN or SAE rating). Values left empty come from the preset or file. Tyre, pressure and wheel values apply to both bogies. An unloaded machine (harvester) carries no load.&lt;/p&gt;&lt;p&gt;Presets:&lt;br&gt;{0}&lt;/p&gt;</source>
+        <translation type="obsolete">&lt;h3&gt;Kone&lt;/h3&gt;&lt;p&gt;Valitse &lt;b&gt;konemalli&lt;/b&gt; tai &lt;b&gt;konetiedosto&lt;/b&gt; (JSON, jonka &lt;i&gt;Koneraportti&lt;/i&gt; kirjoittaa) ja muuta tarvittaessa mitä tahansa arvoa: massat kg, renkaan leveys ja halkaisija m, täyttöpaine kPa, moottorin teho kW (DIN- tai SAE-teho). Tyhjiksi jätetyt arvot tulevat konemallista tai tiedostosta. Rengas-, paine- ja pyöräarvot koskevat molempia telejä. Kuormaamaton kone (hakkuukone) ei kanna kuormaa.&lt;/p&gt;&lt;p&gt;Konemallit:&lt;br&gt;{0}&lt;/p&gt;</translation>
     </message>
 </context>
 </TS>

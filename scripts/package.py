@@ -20,6 +20,7 @@ import configparser
 import os
 import py_compile
 import re
+import subprocess
 import sys
 import tempfile
 import zipfile
@@ -117,21 +118,29 @@ def plugin_files(root: Path = ROOT) -> List[Path]:
     return sorted(out, key=lambda p: p.as_posix())
 
 
-def compile_translations() -> None:
-    """Rebuild every i18n/*.qm from its .ts when lrelease is available."""
-    sys.path.insert(0, str(ROOT / "scripts"))
-    import i18n  # noqa: E402 (scripts/i18n.py)
+def compile_translations() -> Dict[str, bytes]:
+    """Each i18n/*.ts compiled with lrelease into a temporary file: {zip path: .qm bytes}.
 
-    for ts in sorted((ROOT / "i18n").glob("terrain_mobility_*.ts")):
-        lang = ts.stem.rsplit("_", 1)[1]
-        try:
-            i18n.find_lrelease()
-        except SystemExit:
-            if not i18n.qm_path(lang).exists():
-                raise
-            print(f"note: lrelease not found, using the committed {i18n.qm_path(lang).name}")
-            continue
-        i18n.release(lang)
+    The working tree is not touched (the committed .qm stays what it is; a test compares the
+    two).  Without lrelease the committed .qm files are used as they are.
+    """
+    sys.path.insert(0, str(ROOT / "scripts"))
+    try:
+        import i18n  # scripts/i18n.py
+    finally:
+        sys.path.pop(0)
+    out: Dict[str, bytes] = {}
+    try:
+        lrelease = i18n.find_lrelease()
+    except SystemExit:
+        print("note: lrelease not found, using the committed .qm files")
+        return out
+    with tempfile.TemporaryDirectory() as tmp:
+        for ts in sorted((ROOT / "i18n").glob("terrain_mobility_*.ts")):
+            qm = Path(tmp) / (ts.stem + ".qm")
+            subprocess.run([lrelease, "-silent", "-nounfinished", str(ts), "-qm", str(qm)], check=True)
+            out[f"i18n/{qm.name}"] = qm.read_bytes()
+    return out
 
 
 def check_files(files: List[Path]) -> List[str]:
@@ -154,7 +163,9 @@ def check_files(files: List[Path]) -> List[str]:
     return errors
 
 
-def build_zip(output_dir: Path, version: str, files: List[Path]) -> Path:
+def build_zip(output_dir: Path, version: str, files: List[Path], replace: Dict[str, bytes] = None) -> Path:
+    """Write the zip; ``replace`` gives the bytes of some files (freshly compiled .qm)."""
+    replace = replace or {}
     output_dir.mkdir(parents=True, exist_ok=True)
     target = output_dir / f"{PLUGIN_DIR}-{version}.zip"
     tmp = target.with_suffix(".zip.tmp")
@@ -163,7 +174,8 @@ def build_zip(output_dir: Path, version: str, files: List[Path]) -> Path:
             info = zipfile.ZipInfo(f"{PLUGIN_DIR}/{rel.as_posix()}", date_time=ZIP_DATE)
             info.compress_type = zipfile.ZIP_DEFLATED
             info.external_attr = 0o644 << 16
-            zf.writestr(info, (ROOT / rel).read_bytes())
+            data = replace.get(rel.as_posix())
+            zf.writestr(info, data if data is not None else (ROOT / rel).read_bytes())
     os.replace(tmp, target)
     return target
 
@@ -186,15 +198,19 @@ def main(argv=None) -> int:
     print(f"metadata.txt: {meta['name']} {meta['version']} (QGIS ≥ {meta['qgisMinimumVersion']}): valid")
     if args.check:
         return 0
-    if not args.no_translations:
-        compile_translations()
+    compiled = {} if args.no_translations else compile_translations()
     files = plugin_files()
+    stale = [name for name, data in compiled.items() if not (ROOT / name).exists()
+             or (ROOT / name).read_bytes() != data]
+    for name in stale:
+        print(f"warning: the committed {name} is older than its .ts (make translations); the zip has a fresh one")
+    files = sorted(set(files) | {Path(n) for n in compiled}, key=lambda p: p.as_posix())
     errors = check_files(files)
     if errors:
         for e in errors:
             print("error:", e)
         return 1
-    target = build_zip(args.output_dir, meta["version"], files)
+    target = build_zip(args.output_dir, meta["version"], files, compiled)
     size_kb = target.stat().st_size / 1024
     print(f"{target}: {len(files)} files, {size_kb:.0f} kB")
     return 0
