@@ -22,12 +22,21 @@ def potential_energy_j(wheel_mass_kg, obstacle_height_m, params: ModelParameters
 
 def obstacle_coeff(obstacle_m_per_m, params: ModelParameters = DEFAULTS):
     """Obstacle resistance coefficient, eq 3.4: μ_o = k·Σh_i/d with Σh_i/d in m/m (k = 0.3)."""
-    return params.obstacle_loss_k * np.maximum(np.asarray(obstacle_m_per_m, float), 0.0)
+    mu = np.maximum(np.asarray(obstacle_m_per_m, float), 0.0)
+    if mu.ndim == 0:
+        return params.obstacle_loss_k * mu
+    mu *= params.obstacle_loss_k  # in place: one temporary for a whole block
+    return mu
 
 
 def obstacle_resistance_kn(obstacle_m_per_m, weight_kn, params: ModelParameters = DEFAULTS):
     """Obstacle resistance F_O = μ_o·W (kN), W the machine's total weight."""
-    return obstacle_coeff(obstacle_m_per_m, params) * np.asarray(weight_kn, float)
+    mu = obstacle_coeff(obstacle_m_per_m, params)
+    w = np.asarray(weight_kn, float)
+    if mu.ndim == 0 or np.broadcast_shapes(mu.shape, w.shape) != mu.shape:
+        return mu * w
+    mu *= w  # in place
+    return mu
 
 
 def obstacle_passable(obstacle_height_m, ground_clearance_m):

@@ -24,15 +24,26 @@ def snow_resistance_kn(snow_depth_m, high_density=False, params: ModelParameters
     negative depths count as 0.
     """
     h = np.maximum(np.asarray(snow_depth_m, float), 0.0)
-    coeff = np.where(
-        np.asarray(high_density, bool), params.snow_high_density_kn_m, params.snow_low_density_kn_m
-    )
+    high = np.asarray(high_density, bool)
+    if high.ndim == 0:
+        coeff = params.snow_high_density_kn_m if high else params.snow_low_density_kn_m
+        if h.ndim == 0:
+            return coeff * h
+        h *= coeff  # in place
+        return h
+    # per cell: a two-entry lookup (faster than np.where on a block)
+    coeff = np.array([params.snow_low_density_kn_m, params.snow_high_density_kn_m])[high.view(np.uint8)]
     return coeff * h
 
 
 def snow_depth_ratio(snow_depth_m, wheel_diameter_m):
     """Snow depth as a share of the wheel diameter, h/d."""
-    return np.maximum(np.asarray(snow_depth_m, float), 0.0) / np.asarray(wheel_diameter_m, float)
+    h = np.maximum(np.asarray(snow_depth_m, float), 0.0)
+    d = np.asarray(wheel_diameter_m, float)
+    if h.ndim == 0 or np.broadcast_shapes(h.shape, d.shape) != h.shape:
+        return h / d
+    h /= d  # in place
+    return h
 
 
 def chains_needed(snow_depth_m, wheel_diameter_m, params: ModelParameters = DEFAULTS):

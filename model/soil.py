@@ -64,6 +64,9 @@ COLUMNS = (
 
 NUMERIC_COLUMNS = COLUMNS[3:]
 
+_LUT_MAX_SPAN = 1 << 16
+"""Widest code range (max − min) looked up by a lookup array instead of a binary search."""
+
 FRICTIONAL = 0
 COHESIVE = 1
 ORGANIC = 2
@@ -96,11 +99,45 @@ class SoilTable:
     def __len__(self) -> int:
         return int(self.codes.size)
 
+    def _lut(self):
+        """(lo, table) with table[c - lo + 1] = row of code c (-1 = none; first and last
+        entries -1 for codes below/above the table), or None when the codes span too wide
+        a range for a lookup array (then :meth:`index` uses a binary search)."""
+        if "_lut" not in self._props:
+            lo, hi = int(self.codes[0]), int(self.codes[-1])
+            lut = None
+            if hi - lo <= _LUT_MAX_SPAN:
+                lut = np.full(hi - lo + 3, -1, dtype=np.intp)
+                lut[self.codes - lo + 1] = np.arange(self.codes.size)
+            self._props["_lut"] = (lo, lut)
+        return self._props["_lut"]
+
     def index(self, codes) -> np.ndarray:
         """Row index of each code; codes not in the table get -1."""
         c = np.asarray(codes)
         if c.size == 0:
             return np.zeros(c.shape, dtype=np.intp)
+        lo, lut = self._lut()
+        if c.ndim == 0:
+            lut = None  # a single code: the binary search below
+        if lut is not None and (c.dtype.kind == "i" or (c.dtype.kind == "u" and c.dtype.itemsize < 8)):
+            # lookup array: clip into [lo - 1, hi + 1] (both map to -1), then one gather
+            below, above = lo - 1, lo + lut.size - 2
+            if c.dtype.kind == "u" or np.iinfo(c.dtype).min > below or np.iinfo(c.dtype).max < above:
+                c = c.astype(np.int64)
+            off = np.maximum(c, below)
+            np.minimum(off, above, out=off)
+            np.subtract(off, below, out=off)
+            return lut.take(off)
+        if lut is not None and c.dtype.kind == "f":
+            # integral floats by the lookup array; NaN, ±inf and fractions fail the check below
+            below, above = lo - 1, lo + lut.size - 2
+            off = np.fmax(c, below)
+            np.fmin(off, above, out=off)
+            np.subtract(off, below, out=off)
+            pos = lut.take(off.astype(np.intp))
+            found = self.codes.take(np.maximum(pos, 0)) == c
+            return np.where(found, pos, -1)
         pos = np.searchsorted(self.codes, c)
         pos = np.clip(pos, 0, self.codes.size - 1)
         found = self.codes[pos] == c
@@ -289,8 +326,11 @@ def moisture_angle_deg(moisture_pct, liquid_limit_pct, params: ModelParameters =
     w = np.asarray(moisture_pct, float)
     ll = np.asarray(liquid_limit_pct, float)
     with np.errstate(invalid="ignore", divide="ignore"):
-        frac = 1.0 - np.maximum(w, 0.0) / ll
-    theta = params.moisture_theta_dry_deg * np.clip(frac, 0.0, 1.0)
+        theta = np.asarray(np.divide(np.maximum(w, 0.0), ll))  # (in place below: one temporary)
+        np.subtract(1.0, theta, out=theta)
+    np.maximum(theta, 0.0, out=theta)  # clip to [0, 1]; NaN stays NaN as with np.clip
+    np.minimum(theta, 1.0, out=theta)
+    theta *= params.moisture_theta_dry_deg
     return np.where(np.isfinite(theta) & (ll > 0), theta, 0.0)
 
 

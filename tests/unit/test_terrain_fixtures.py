@@ -43,3 +43,20 @@ def test_reproduces_reference_fixture(name, tmp_path):
             np.testing.assert_array_equal(np.isnan(got), np.isnan(want), err_msg=fld.name)
             np.testing.assert_array_equal(np.isposinf(got), np.isposinf(want), err_msg=fld.name)
             np.testing.assert_allclose(got, want, rtol=1e-9, atol=0, err_msg=fld.name)
+
+
+@pytest.mark.parametrize("layout", ["fortran", "strided"])
+def test_memory_layout_does_not_matter(layout, tmp_path):
+    # the evaluation writes through flat views of its own arrays: Fortran-ordered or strided
+    # inputs must give the very same results as C-ordered ones
+    f = np.load(DATA / "terrain_mixed.npz")
+    machine, soils, params = build(str(f["machine"]), str(f["soils_csv"]), str(f["params"]), tmp_path)
+    cond = {}
+    for fld in fields(CellConditions):
+        v = f[f"in_{fld.name}"]
+        if v.ndim == 2:
+            v = np.asfortranarray(v) if layout == "fortran" else np.repeat(np.repeat(v, 2, 0), 2, 1)[::2, ::2]
+        cond[fld.name] = v.item() if v.ndim == 0 else v
+    r = horizontal_resistance(machine, CellConditions(**cond), soils, params)
+    for fld in fields(ResistanceResult):
+        np.testing.assert_array_equal(getattr(r, fld.name), f[f"out_{fld.name}"], err_msg=fld.name)
