@@ -54,6 +54,77 @@
         <translation>Taso {0} on maantieteellisessä koordinaattijärjestelmässä ({1}, asteina). Maastoliikkuvuus tarvitsee metrit: projisoi taso ensin tasokoordinaatistoon, esimerkiksi ETRS-TM35FIN (EPSG:3067), valikosta Rasteri ▸ Projektiot ▸ Muunna (uudelleenprojisoi).</translation>
     </message>
     <message>
+        <location filename="../algorithms/costsurface.py" line="103"/>
+        <location filename="../algorithms/costsurface.py" line="103"/>
+        <location filename="../algorithms/costsurface.py" line="103"/>
+        <location filename="../algorithms/costsurface.py" line="103"/>
+        <source>Soil water content</source>
+        <translation>Maan vesipitoisuus</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/costsurface.py" line="104"/>
+        <location filename="../algorithms/costsurface.py" line="104"/>
+        <location filename="../algorithms/costsurface.py" line="104"/>
+        <location filename="../algorithms/costsurface.py" line="104"/>
+        <source>Snow depth</source>
+        <translation>Lumensyvyys</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/costsurface.py" line="105"/>
+        <location filename="../algorithms/costsurface.py" line="105"/>
+        <location filename="../algorithms/costsurface.py" line="105"/>
+        <location filename="../algorithms/costsurface.py" line="105"/>
+        <location filename="../algorithms/frostdepth.py" line="109"/>
+        <source>Frost depth</source>
+        <translation>Roudan syvyys</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/costsurface.py" line="106"/>
+        <location filename="../algorithms/costsurface.py" line="106"/>
+        <location filename="../algorithms/costsurface.py" line="106"/>
+        <location filename="../algorithms/costsurface.py" line="106"/>
+        <source>Obstacles (summed height per metre travelled)</source>
+        <translation>Esteet (yhteenlaskettu korkeus ajettua metriä kohti)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/costsurface.py" line="108"/>
+        <location filename="../algorithms/costsurface.py" line="108"/>
+        <location filename="../algorithms/costsurface.py" line="108"/>
+        <location filename="../algorithms/costsurface.py" line="108"/>
+        <source>Highest obstacle</source>
+        <translation>Korkein este</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/costsurface.py" line="113"/>
+        <location filename="../algorithms/costsurface.py" line="225"/>
+        <source>Rolling resistance coefficient μ_R (band 1 front, 2 rear)</source>
+        <translation>Vierintävastuskerroin μ_R (kanava 1 etu, 2 taka)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/costsurface.py" line="115"/>
+        <location filename="../algorithms/costsurface.py" line="225"/>
+        <source>Sinkage z [m] (band 1 front, 2 rear)</source>
+        <translation>Uppouma z [m] (kanava 1 etu, 2 taka)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/costsurface.py" line="117"/>
+        <location filename="../algorithms/costsurface.py" line="225"/>
+        <source>Safe wheel load W_imax [kN] (band 1 front, 2 rear)</source>
+        <translation>Turvallinen pyöräkuorma W_imax [kN] (kanava 1 etu, 2 taka)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/costsurface.py" line="119"/>
+        <location filename="../algorithms/costsurface.py" line="225"/>
+        <source>Tyre chains needed (1 = yes)</source>
+        <translation>Rengasketjut tarvitaan (1 = kyllä)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/costsurface.py" line="120"/>
+        <location filename="../algorithms/costsurface.py" line="225"/>
+        <source>Coefficient of disadvantage (input of the route's DISADVANTAGE)</source>
+        <translation>Haittakerroin (reitin DISADVANTAGE-syöte)</translation>
+    </message>
+    <message>
         <location filename="../algorithms/costsurface.py" line="132"/>
         <source>cost surface,friction,resistance,trafficability,soil,snow,frost,ice,no-go,bearing capacity</source>
         <translation>kustannuspinta,kitka,kulkuvastus,ajokelpoisuus,maalaji,lumi,routa,jää,kulkueste,kantavuus,cost surface,friction,resistance,trafficability,soil,snow,frost,ice,no-go,bearing capacity</translation>
@@ -70,6 +141,7 @@
     </message>
     <message>
         <location filename="../algorithms/costsurface.py" line="172"/>
+        <location filename="../algorithms/optimalroute.py" line="115"/>
         <location filename="../algorithms/standstoroad.py" line="215"/>
         <source>DEM (metres, projected CRS): defines the grid</source>
         <translation>Korkeusmalli (metrit, tasokoordinaatisto): määrää hilan</translation>
@@ -127,21 +199,33 @@
     </message>
     <message>
         <location filename="../algorithms/costsurface.py" line="196"/>
+        <location filename="../algorithms/icebearing.py" line="46"/>
+        <location filename="../algorithms/icebearing.py" line="46"/>
+        <location filename="../algorithms/icebearing.py" line="46"/>
         <source>Blue ice thickness [cm]</source>
         <translation>Teräsjään paksuus [cm]</translation>
     </message>
     <message>
         <location filename="../algorithms/costsurface.py" line="197"/>
+        <location filename="../algorithms/icebearing.py" line="47"/>
+        <location filename="../algorithms/icebearing.py" line="47"/>
+        <location filename="../algorithms/icebearing.py" line="47"/>
         <source>Snow ice thickness [cm]</source>
         <translation>Kohvajään paksuus [cm]</translation>
     </message>
     <message>
         <location filename="../algorithms/costsurface.py" line="198"/>
+        <location filename="../algorithms/icebearing.py" line="48"/>
+        <location filename="../algorithms/icebearing.py" line="48"/>
+        <location filename="../algorithms/icebearing.py" line="48"/>
         <source>Days with mean temperature above 0 °C</source>
         <translation>Päiviä, joiden keskilämpötila on yli 0 °C</translation>
     </message>
     <message>
         <location filename="../algorithms/costsurface.py" line="199"/>
+        <location filename="../algorithms/icebearing.py" line="49"/>
+        <location filename="../algorithms/icebearing.py" line="49"/>
+        <location filename="../algorithms/icebearing.py" line="49"/>
         <source>Air temperature [°C]</source>
         <translation>Ilman lämpötila [°C]</translation>
     </message>
@@ -225,6 +309,7 @@
     </message>
     <message>
         <location filename="../algorithms/costsurface.py" line="271"/>
+        <location filename="../algorithms/optimalroute.py" line="162"/>
         <location filename="../algorithms/soil_params.py" line="89"/>
         <location filename="../algorithms/standstoroad.py" line="282"/>
         <source>{0}: the raster layer could not be read.</source>
@@ -232,6 +317,7 @@
     </message>
     <message>
         <location filename="../algorithms/costsurface.py" line="273"/>
+        <location filename="../algorithms/optimalroute.py" line="164"/>
         <location filename="../algorithms/soil_params.py" line="91"/>
         <location filename="../algorithms/standstoroad.py" line="284"/>
         <source>{0}: only file rasters (GDAL) are supported, not '{1}'.</source>
@@ -244,6 +330,7 @@
     </message>
     <message>
         <location filename="../algorithms/costsurface.py" line="290"/>
+        <location filename="../algorithms/optimalroute.py" line="221"/>
         <location filename="../algorithms/standstoroad.py" line="311"/>
         <source>DEM: {0}</source>
         <translation>Korkeusmalli: {0}</translation>
@@ -258,6 +345,8 @@
         <location filename="../algorithms/costsurface.py" line="330"/>
         <location filename="../algorithms/costsurface.py" line="358"/>
         <location filename="../algorithms/frostdepth.py" line="376"/>
+        <location filename="../algorithms/optimalroute.py" line="253"/>
+        <location filename="../algorithms/optimalroute.py" line="310"/>
         <location filename="../algorithms/standstoroad.py" line="382"/>
         <source>Canceled: no output written.</source>
         <translation>Keskeytetty: tuloksia ei kirjoitettu.</translation>
@@ -363,11 +452,6 @@
         <location filename="../algorithms/frostdepth.py" line="106"/>
         <source>frost,thaw,Stefan,cold content,degree hours,snow,season,weather,temperature</source>
         <translation>routa,roudan syvyys,sulaminen,Stefan,pakkassumma,astetunnit,lumi,kausi,sää,lämpötila,frost,thaw,Stefan,cold content,degree hours,snow,season,weather,temperature</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/frostdepth.py" line="109"/>
-        <source>Frost depth</source>
-        <translation>Roudan syvyys</translation>
     </message>
     <message>
         <location filename="../algorithms/frostdepth.py" line="112"/>
@@ -908,6 +992,7 @@
     </message>
     <message>
         <location filename="../algorithms/machine_params.py" line="184"/>
+        <location filename="../algorithms/optimalroute.py" line="172"/>
         <location filename="../algorithms/soil_params.py" line="113"/>
         <location filename="../algorithms/standstoroad.py" line="293"/>
         <source>{0}: {1}</source>
@@ -1035,6 +1120,157 @@
         <location filename="../algorithms/machinereport.py" line="132"/>
         <source>Machine inputs</source>
         <translation>Koneen lähtötiedot</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="76"/>
+        <source>route,least cost,optimal route,off-road,cost distance,anisotropic,r.walk,forwarder,harvester</source>
+        <translation>reitti,edullisin reitti,optimaalinen reitti,maastoajo,kustannusetäisyys,suunnasta riippuva,kuormatraktori,hakkuukone,route,least cost,optimal route,off-road,cost distance,anisotropic,r.walk,forwarder,harvester</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="79"/>
+        <source>Optimal off-road route</source>
+        <translation>Optimaalinen maastoreitti</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="82"/>
+        <source>&lt;p&gt;The cheapest route of the machine across the terrain (§7): every move to one of the 8 neighbours (or 16 with knight moves) is priced in its direction of travel. For a move a→b: surface distance &lt;b&gt;s = √(h² + Δz²)&lt;/b&gt; [m]; along-move slope α → slope resistance &lt;b&gt;F_G = μ_G(α)·W&lt;/b&gt; (table 3.1, gentle downhill expulsive) [kN]; &lt;b&gt;F = F_G + ½(F_b(a) + F_b(b))&lt;/b&gt;, at least F_min = 0.015·W (paved road) [kN]; &lt;b&gt;energy = s·F&lt;/b&gt; [kJ] or &lt;b&gt;time = s / v&lt;/b&gt; [s] with v = min(v_max, P_net/F) [m/s]; both multiplied by the mean coefficient of disadvantage of a and b (≥ 0.1).&lt;/p&gt;&lt;p&gt;&lt;b&gt;No-go moves&lt;/b&gt;: a lateral inclination across the move above the limit (default 8.5°) at a or at b; P_net/F below 0.1 m/s (eq 2.11); a no-go cell (resistance nodata, DEM nodata, forbidden disadvantage) at a, at b, or — for diagonal and knight moves — in a cell the move passes, so a forbidden line is never jumped.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Inputs&lt;/b&gt;: DEM in a projected CRS (metres; a geographic DEM is refused); RESISTANCE = the Cost surface output F_b [kN], nodata = no-go; optional DISADVANTAGE raster (Cost surface diagnostic, nodata = forbidden). Rasters are aligned to the DEM grid with GDAL (nearest). Start and end points in any CRS are reprojected.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Routes&lt;/b&gt;: each start gets the cheapest route to any end (one exact search from all ends over the reversed moves), or with &lt;i&gt;route to every end&lt;/i&gt; one route per start and end. OUTPUT_ROUTES attributes: start_id, end_id (feature ids), cost (kJ or s, with disadvantage), length_m (horizontal), surface_length_m, energy_kj (Σ s·F), time_s (Σ s/v), max_slope_deg (largest |α|), max_lateral_deg, mean_speed_m_s (surface length / time), status (ok/error) and message (why a start has no route: outside the DEM, on nodata, in a no-go cell, or no route possible).&lt;/p&gt;&lt;p&gt;&lt;b&gt;Rasters&lt;/b&gt;: OUTPUT_ACCUMULATED = cost of the cheapest route from each cell to the nearest end (nodata where no route); OUTPUT_BACKLINK = direction code of the first move of that route (0 E, 1 NE, 2 N, 3 NW, 4 W, 5 SW, 6 S, 7 SE; knight moves 8 ENE, 9 NNE, 10 NNW, 11 WNW, 12 WSW, 13 SSW, 14 SSE, 15 ESE; −1 at the ends and where no route).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Koneen edullisin reitti maaston poikki (§7): jokainen siirtymä yhteen 8 naapurista (tai 16:sta ratsun siirroin) hinnoitellaan ajosuunnassaan. Siirtymälle a→b: pintamatka &lt;b&gt;s = √(h² + Δz²)&lt;/b&gt; [m]; kaltevuus siirtymän suunnassa α → kaltevuusvastus &lt;b&gt;F_G = μ_G(α)·W&lt;/b&gt; (taulukko 3.1, loiva alamäki työntää) [kN]; &lt;b&gt;F = F_G + ½(F_b(a) + F_b(b))&lt;/b&gt;, vähintään F_min = 0,015·W (päällystetty tie) [kN]; &lt;b&gt;energia = s·F&lt;/b&gt; [kJ] tai &lt;b&gt;aika = s / v&lt;/b&gt; [s], missä v = min(v_max, P_net/F) [m/s]; molemmat kerrotaan a:n ja b:n haittakertoimien keskiarvolla (≥ 0,1).&lt;/p&gt;&lt;p&gt;&lt;b&gt;Ajokelvottomat siirtymät&lt;/b&gt;: sivukaltevuus siirtymän poikki yli rajan (oletus 8,5°) a:ssa tai b:ssä; P_net/F alle 0,1 m/s (kaava 2.11); ajokelvoton solu (kulkuvastus nodata, korkeusmalli nodata, kielletty haitta) a:ssa, b:ssä tai — vino- ja ratsusiirroilla — solussa, jonka kautta siirtymä kulkee, joten kiellettyä viivaa ei koskaan ylitetä hypäten.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Syötteet&lt;/b&gt;: korkeusmalli tasokoordinaatistossa (metrit; maantieteellinen korkeusmalli hylätään); RESISTANCE = Kustannuspinnan tulos F_b [kN], nodata = ajokelvoton; valinnainen DISADVANTAGE-rasteri (Kustannuspinnan diagnostiikka, nodata = kielletty). Rasterit sovitetaan korkeusmallin hilaan GDALilla (lähin naapuri). Minkä tahansa koordinaattijärjestelmän lähtö- ja loppupisteet projisoidaan.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Reitit&lt;/b&gt;: jokainen lähtöpiste saa edullisimman reitin mihin tahansa loppupisteeseen (yksi tarkka haku kaikista loppupisteistä käännettyjä siirtymiä pitkin), tai valinnalla &lt;i&gt;reitti jokaiseen loppupisteeseen&lt;/i&gt; yhden reitin jokaista lähtö- ja loppupistettä kohti. OUTPUT_ROUTES-ominaisuustiedot: start_id, end_id (kohteiden id:t), cost (kJ tai s, haitta mukana), length_m (vaakapituus), surface_length_m, energy_kj (Σ s·F), time_s (Σ s/v), max_slope_deg (suurin |α|), max_lateral_deg, mean_speed_m_s (pintapituus / aika), status (ok/error) ja message (miksi lähtöpisteellä ei ole reittiä: korkeusmallin ulkopuolella, nodata-solussa, ajokelvottomassa solussa tai reitti mahdoton).&lt;/p&gt;&lt;p&gt;&lt;b&gt;Rasterit&lt;/b&gt;: OUTPUT_ACCUMULATED = kunkin solun edullisimman reitin kustannus lähimpään loppupisteeseen (nodata, jos reittiä ei ole); OUTPUT_BACKLINK = reitin ensimmäisen siirtymän suuntakoodi (0 E, 1 NE, 2 N, 3 NW, 4 W, 5 SW, 6 S, 7 SE; ratsun siirrot 8 ENE, 9 NNE, 10 NNW, 11 WNW, 12 WSW, 13 SSW, 14 SSE, 15 ESE; −1 loppupisteissä ja missä reittiä ei ole).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="117"/>
+        <location filename="../algorithms/standstoroad.py" line="217"/>
+        <source>Horizontal resistance F_b [kN] (Cost surface output; nodata = no-go)</source>
+        <translation>Vaakasuora kulkuvastus F_b [kN] (Kustannuspinnan tulos; nodata = ajokelvoton)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="119"/>
+        <source>Start points</source>
+        <translation>Lähtöpisteet</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="121"/>
+        <source>End points</source>
+        <translation>Loppupisteet</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="122"/>
+        <location filename="../algorithms/standstoroad.py" line="231"/>
+        <source>Moves: 8 neighbours or 16 (with knight moves)</source>
+        <translation>Siirtymät: 8 naapuria tai 16 (ratsun siirrot mukana)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="126"/>
+        <location filename="../algorithms/standstoroad.py" line="235"/>
+        <source>Cost to minimise: energy (kJ) or time (s)</source>
+        <translation>Minimoitava kustannus: energia (kJ) tai aika (s)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="131"/>
+        <location filename="../algorithms/standstoroad.py" line="240"/>
+        <source>Lateral inclination limit [°] (§3.1.1)</source>
+        <translation>Sivukaltevuuden raja [°] (§3.1.1)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="135"/>
+        <source>Coefficient of disadvantage raster (nodata = forbidden)</source>
+        <translation>Haittakerroinrasteri (nodata = kielletty)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="137"/>
+        <source>Route from every start to every end (else: to the cheapest end)</source>
+        <translation>Reitti jokaisesta lähtöpisteestä jokaiseen loppupisteeseen (muuten: edullisimpaan loppupisteeseen)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="138"/>
+        <source>Optimal routes</source>
+        <translation>Optimaaliset reitit</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="141"/>
+        <location filename="../algorithms/optimalroute.py" line="313"/>
+        <source>Accumulated cost to the nearest end</source>
+        <translation>Kertynyt kustannus lähimpään loppupisteeseen</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="143"/>
+        <source>Backlink (direction of the first move)</source>
+        <translation>Paluulinkki (ensimmäisen siirtymän suunta)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="178"/>
+        <source>{0}: the point layer could not be read.</source>
+        <translation>{0}: pistetasoa ei voitu lukea.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="180"/>
+        <source>start</source>
+        <translation>lähtöpiste</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="180"/>
+        <source>end</source>
+        <translation>loppupiste</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="185"/>
+        <source>{0} {1} has no geometry</source>
+        <translation>{0} {1}: ei geometriaa</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="191"/>
+        <source>{0} {1} cannot be reprojected to the DEM CRS: {2}</source>
+        <translation>{0} {1}: ei voi projisoida korkeusmallin koordinaattijärjestelmään: {2}</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="196"/>
+        <source>{0} {1} is a multipoint: its first point is used.</source>
+        <translation>{0} {1} on monipiste: käytetään sen ensimmäistä pistettä.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="201"/>
+        <source>{0} {1} is outside the DEM</source>
+        <translation>{0} {1} on korkeusmallin ulkopuolella</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="203"/>
+        <source>{0}: the layer has no features.</source>
+        <translation>{0}: tasolla ei ole kohteita.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="230"/>
+        <source>Grid: {0} × {1} cells of {2:g} × {3:g} m; W = {4:.1f} kN, P_net = {5:.1f} kW, F_min = {6:.2f} kN.</source>
+        <translation>Hila: {0} × {1} solua, solukoko {2:g} × {3:g} m; W = {4:.1f} kN, P_net = {5:.1f} kW, F_min = {6:.2f} kN.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="251"/>
+        <location filename="../algorithms/optimalroute.py" line="331"/>
+        <source>end {0} is {1}</source>
+        <translation>loppupiste {0}: {1}</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="289"/>
+        <source>{0} of {1} routes found.</source>
+        <translation>{0}/{1} reittiä löytyi.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="315"/>
+        <source>Backlink (direction code)</source>
+        <translation>Paluulinkki (suuntakoodi)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="332"/>
+        <source>no usable end point: {0}</source>
+        <translation>ei käyttökelpoista loppupistettä: {0}</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="333"/>
+        <source>start {0}</source>
+        <translation>lähtöpiste {0}</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/optimalroute.py" line="336"/>
+        <source>end {0}</source>
+        <translation>loppupiste {0}</translation>
     </message>
     <message>
         <location filename="../algorithms/sensitivity.py" line="58"/>
@@ -1345,11 +1581,6 @@
         <translation>Tiet, joille voi tehdä varastopaikan (suodatinlauseke; tyhjä: kaikki)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="217"/>
-        <source>Horizontal resistance F_b [kN] (Cost surface output; nodata = no-go)</source>
-        <translation>Vaakasuora kulkuvastus F_b [kN] (Kustannuspinnan tulos; nodata = ajokelvoton)</translation>
-    </message>
-    <message>
         <location filename="../algorithms/standstoroad.py" line="219"/>
         <source>Coefficient of disadvantage raster (Cost surface output; nodata = forbidden)</source>
         <translation>Haittakerroinrasteri (Kustannuspinnan tulos; nodata = kielletty)</translation>
@@ -1368,21 +1599,6 @@
         <location filename="../algorithms/standstoroad.py" line="227"/>
         <source>Haulage centre of a stand</source>
         <translation>Kuvion kuljetuskeskipiste</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/standstoroad.py" line="231"/>
-        <source>Moves: 8 neighbours or 16 (with knight moves)</source>
-        <translation>Siirtymät: 8 naapuria tai 16 (ratsun siirrot mukana)</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/standstoroad.py" line="235"/>
-        <source>Cost to minimise: energy (kJ) or time (s)</source>
-        <translation>Minimoitava kustannus: energia (kJ) tai aika (s)</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/standstoroad.py" line="240"/>
-        <source>Lateral inclination limit [°] (§3.1.1)</source>
-        <translation>Sivukaltevuuden raja [°] (§3.1.1)</translation>
     </message>
     <message>
         <location filename="../algorithms/standstoroad.py" line="244"/>

@@ -9,6 +9,9 @@ the :mod:`ast` module instead:
   ``tr_noop("...")`` (a label in a table, translated later by ``tr(label)``) and
   ``QCoreApplication.translate("TerrainMobility", "...")`` (implicitly concatenated literals are
   one string, as Python joins them);
+* the labels of module-level tables translated in a loop — ``for _n, label, unit in TABLE:
+  tr(label)``, ``for k, (label, *_) in TABLE.items()``, ``tr(TABLE[key][0])`` — read from the
+  table's literal rows;
 * string literals assigned to the names in :data:`TRANSLATABLE_NAMES` (an algorithm's
   ``TAGS``, the reason labels of ``model/reasons.py``), which the plugin passes through
   ``tr()`` at run time (``model/`` itself must not import Qt).
@@ -93,37 +96,132 @@ def _is_tr_call(node: ast.Call) -> Optional[ast.AST]:
     return None
 
 
+# --- tables of labels: tr(label) in ``for ..., label, ... in TABLE`` -----------------------------
+def _module_tables(tree) -> Dict[str, ast.AST]:
+    """Module-level ``NAME = (...)/[...]/{...}`` literals, by name."""
+    out = {}
+    for node in tree.body:
+        if isinstance(node, ast.Assign) and isinstance(node.value, (ast.Tuple, ast.List, ast.Dict)):
+            for t in node.targets:
+                if isinstance(t, ast.Name):
+                    out[t.id] = node.value
+    return out
+
+
+def _path_in_target(target, name: str) -> Optional[List[int]]:
+    """Index path of ``name`` inside a for-loop target (``a, (b, *_), c``); None if absent."""
+    if isinstance(target, ast.Name):
+        return [] if target.id == name else None
+    if isinstance(target, (ast.Tuple, ast.List)):
+        for i, elt in enumerate(target.elts):
+            if isinstance(elt, ast.Starred):
+                return None  # positions after a star are unknown
+            sub = _path_in_target(elt, name)
+            if sub is not None:
+                return [i] + sub
+    return None
+
+
+def _rows(iter_node, tables) -> Optional[List[ast.AST]]:
+    """The literal rows a for loop iterates: TABLE, TABLE.items() as (key, value), TABLE.values()."""
+    if isinstance(iter_node, ast.Name) and iter_node.id in tables:
+        value = tables[iter_node.id]
+        return list(value.keys) if isinstance(value, ast.Dict) else list(value.elts)
+    if (isinstance(iter_node, ast.Call) and isinstance(iter_node.func, ast.Attribute)
+            and isinstance(iter_node.func.value, ast.Name) and iter_node.func.value.id in tables):
+        value = tables[iter_node.func.value.id]
+        if not isinstance(value, ast.Dict):
+            return None
+        if iter_node.func.attr == "items":
+            return [ast.Tuple(elts=[k, v]) for k, v in zip(value.keys, value.values)]
+        if iter_node.func.attr == "values":
+            return list(value.values)
+    return None
+
+
+def _follow(node, path: List[int]) -> Optional[str]:
+    for i in path:
+        if not isinstance(node, (ast.Tuple, ast.List)) or i >= len(node.elts):
+            return None
+        node = node.elts[i]
+    return _literal(node)
+
+
+def _table_strings(arg, loops, tables) -> Optional[List[Tuple[str, int]]]:
+    """Strings a non-literal tr() argument takes from a module-level table, or None."""
+    if isinstance(arg, ast.Name):
+        for loop in reversed(loops):  # innermost loop binding the name
+            path = _path_in_target(loop.target, arg.id)
+            if path is None:
+                continue
+            rows = _rows(loop.iter, tables)
+            if rows is None:
+                return None
+            texts = [(_follow(row, path), getattr(row, "lineno", loop.lineno)) for row in rows]
+            return [(t, n) for t, n in texts if t]
+        return None
+    # TABLE[key][0]…: every row of TABLE, then the constant indices
+    indices: List[int] = []
+    node = arg
+    while isinstance(node, ast.Subscript):
+        key = node.slice.value if isinstance(node.slice, ast.Index) else node.slice  # py3.8 compatibility
+        if isinstance(node.value, ast.Name):
+            break
+        if not (isinstance(key, ast.Constant) and isinstance(key.value, int)):
+            return None
+        indices.insert(0, key.value)
+        node = node.value
+    if isinstance(node, ast.Subscript) and isinstance(node.value, ast.Name) and node.value.id in tables:
+        value = tables[node.value.id]
+        rows = value.values if isinstance(value, ast.Dict) else value.elts
+        texts = [(_follow(row, indices), getattr(row, "lineno", 0)) for row in rows]
+        return [(t, n) for t, n in texts if t]
+    return None
+
+
 def extract_file(path: Path) -> Tuple[List[Tuple[str, int]], List[Tuple[int, str]]]:
     """(strings with line numbers, warnings about non-literal tr() arguments) of one file."""
     tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
+    tables = _module_tables(tree)
     found: List[Tuple[str, int]] = []
     warnings: List[Tuple[int, str]] = []
-    for node in ast.walk(tree):
+
+    def visit(node, loops, function):
+        if isinstance(node, (ast.For, ast.comprehension)):
+            loops = loops + [node]
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            function = node.name
         if isinstance(node, ast.Call):
             arg = _is_tr_call(node)
-            if arg is None:
-                continue
-            text = _literal(arg)
-            if text is not None:
-                found.append((text, node.lineno))
-            else:
-                warnings.append((node.lineno, ast.unparse(arg) if hasattr(ast, "unparse") else "?"))
+            if arg is not None:
+                text = _literal(arg)
+                if text is not None:
+                    found.append((text, node.lineno))
+                else:
+                    from_table = _table_strings(arg, loops, tables)
+                    if from_table:
+                        found.extend(from_table)
+                    elif function != "tr":  # the tr() wrappers themselves pass their argument on
+                        warnings.append((node.lineno, ast.unparse(arg) if hasattr(ast, "unparse") else "?"))
         elif isinstance(node, (ast.Assign, ast.AnnAssign)):
             targets = node.targets if isinstance(node, ast.Assign) else [node.target]
-            if not any(isinstance(t, ast.Name) and t.id in TRANSLATABLE_NAMES for t in targets):
-                continue
-            value = node.value
-            items = []
-            if isinstance(value, ast.Dict):
-                items = value.values
-            elif isinstance(value, (ast.List, ast.Tuple)):
-                items = value.elts
-            elif value is not None:
-                items = [value]
-            for item in items:
-                text = _literal(item)
-                if text:
-                    found.append((text, item.lineno))
+            if any(isinstance(t, ast.Name) and t.id in TRANSLATABLE_NAMES for t in targets):
+                value = node.value
+                items = []
+                if isinstance(value, ast.Dict):
+                    items = value.values
+                elif isinstance(value, (ast.List, ast.Tuple)):
+                    items = value.elts
+                elif value is not None:
+                    items = [value]
+                for item in items:
+                    text = _literal(item)
+                    if text:
+                        found.append((text, item.lineno))
+        for child in ast.iter_child_nodes(node):
+            visit(child, loops, function)
+
+    visit(tree, [], "")
     found.sort(key=lambda t: t[1])
     return found, warnings
 

@@ -151,6 +151,8 @@ def main(argv=None) -> int:
     from qgis.core import QgsApplication, QgsProject
     from qgis.PyQt.QtCore import QCoreApplication, QEventLoop, QTimer
 
+    if not args.locale.startswith("en"):
+        QgsApplication.setTranslation(args.locale[:2])  # QGIS's own strings too ([optional], Run …)
     app = QgsApplication([], True)
     app.setPrefixPath("/usr", True)
     app.initQgis()
