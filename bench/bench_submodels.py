@@ -65,6 +65,16 @@ def main():
         obstacle_height_m=rng.uniform(0, 0.8, shape),
         disadvantage=rng.uniform(0.5, 3, shape),
     )
+    # a typical block: mixed soils at natural moisture, a third frozen, snow, 5 % water, obstacles
+    typical = CellConditions(
+        soil_code=codes,
+        snow_depth_m=rng.uniform(0, 0.5, shape),
+        frost_depth_m=np.where(rng.random(shape) < 0.3, rng.uniform(0.05, 0.5, shape), 0.0),
+        water=rng.random(shape) < 0.05,
+        ice_blue_cm=60.0,
+        obstacle_m_per_m=rng.uniform(0, 0.2, shape),
+        obstacle_height_m=rng.uniform(0, 0.8, shape),
+    )
     machine = Machine()
     cases = [
         ("soil table lookup (all columns)", lambda: table.arrays(codes)),
@@ -85,7 +95,10 @@ def main():
         ("Stefan frost depth, eq 6.1-6.2", lambda: weather.stefan_frost_depth_cm(
             weather.modified_cold_content_ch(20000.0, snow_m * 100), k)),
         ("season arrays, 10 days", lambda: weather.season_arrays(temps, k)),
-        ("horizontal_resistance (all)", lambda: horizontal_resistance(machine, cond, table)),
+        ("horizontal_resistance (all rasters: moisture, 90 % frozen, ice, disadvantage)",
+         lambda: horizontal_resistance(machine, cond, table)),
+        ("horizontal_resistance (typical: natural moisture, 30 % frozen, 5 % water)",
+         lambda: horizontal_resistance(machine, typical, table)),
     ]  # fmt: skip
     rows = [(name, median_s(fn)) for name, fn in cases]
     lines = [
@@ -96,6 +109,12 @@ def main():
         "|---|---:|",
     ]
     lines += [f"| {name} | {t * 1000:.1f} |" for name, t in rows]
+    lines += [
+        "",
+        "horizontal_resistance before the per-soil-row evaluation (commit 6463e53, same machine): "
+        "577 ms (all rasters); the results are unchanged (tests/unit/test_terrain_fixtures.py).",
+        "Timings vary ±30 % with the load of the (shared, 2-core) machine; the median is reported.",
+    ]
     text = "\n".join(lines) + "\n"
     print(text)
     out = ROOT / "docs" / "benchmarks-submodels.md"

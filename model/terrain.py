@@ -231,6 +231,36 @@ def horizontal_resistance(
         one = CellConditions(**{k: v.reshape(1) for k, v in raw.items()})
         res = horizontal_resistance(machine, one, soils, params)
         return ResistanceResult(**{f.name: getattr(res, f.name).reshape(()) for f in fields(res)})
+    rows = shape[0]
+    step = max(1, _CHUNK_CELLS // max(1, int(np.prod(shape[1:]))))
+    if rows <= step:
+        return _block_resistance(machine, raw, shape, soils, params)
+    # Row chunks of ~_CHUNK_CELLS cells: the temporaries stay small and cache-resident (and are
+    # reused instead of fresh pages); every cell is independent, so the results are the same.
+    out = None
+    try:
+        for r0 in range(0, rows, step):
+            sl = slice(r0, min(r0 + step, rows))
+            part = {
+                k: v[sl] if v.ndim == len(shape) and v.shape[0] == rows else v for k, v in raw.items()
+            }
+            res = _block_resistance(machine, part, (sl.stop - sl.start,) + shape[1:], soils, params)
+            if out is None:
+                out = {f.name: np.empty(shape, getattr(res, f.name).dtype) for f in fields(res)}
+            for name, a in out.items():
+                a[sl] = getattr(res, name)
+    except ValueError:
+        _block_resistance(machine, raw, shape, soils, params)  # the message of the whole block
+        raise
+    return ResistanceResult(**out)
+
+
+_CHUNK_CELLS = 1 << 16
+"""Cells per internal chunk of :func:`horizontal_resistance` (only speed depends on it)."""
+
+
+def _block_resistance(machine: Machine, raw: dict, shape: tuple, soils: SoilTable, params: ModelParameters):
+    """horizontal_resistance of one chunk: ``raw`` the inputs as arrays broadcasting to ``shape``."""
 
     def block(name, dtype=float):
         """An input as a C-contiguous block (no copy when it already is one)."""

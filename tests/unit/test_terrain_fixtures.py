@@ -16,6 +16,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from terrain_mobility.model import terrain
+from terrain_mobility.model.soil import load_soil_table
 from terrain_mobility.model.terrain import CellConditions, ResistanceResult, horizontal_resistance
 
 from .data.make_terrain_fixtures import CASES, build
@@ -23,8 +25,11 @@ from .data.make_terrain_fixtures import CASES, build
 DATA = Path(__file__).resolve().parent / "data"
 
 
+@pytest.mark.parametrize("chunk", [None, 97])
 @pytest.mark.parametrize("name", sorted(CASES))
-def test_reproduces_reference_fixture(name, tmp_path):
+def test_reproduces_reference_fixture(name, chunk, tmp_path, monkeypatch):
+    if chunk:  # internal row chunks (of 2 rows here) must not change anything
+        monkeypatch.setattr(terrain, "_CHUNK_CELLS", chunk)
     f = np.load(DATA / f"terrain_{name}.npz")
     machine, soils, params = build(str(f["machine"]), str(f["soils_csv"]), str(f["params"]), tmp_path)
     cond = {}
@@ -60,3 +65,16 @@ def test_memory_layout_does_not_matter(layout, tmp_path):
     r = horizontal_resistance(machine, CellConditions(**cond), soils, params)
     for fld in fields(ResistanceResult):
         np.testing.assert_array_equal(getattr(r, fld.name), f[f"out_{fld.name}"], err_msg=fld.name)
+
+
+def test_chunked_errors_name_every_unknown_code(monkeypatch):
+    # unknown codes in different internal chunks: the message lists all of them, as for one block
+    monkeypatch.setattr(terrain, "_CHUNK_CELLS", 10)
+    codes = np.full((8, 10), 3)
+    codes[1, 2], codes[6, 9] = 99, 123
+    with pytest.raises(ValueError, match="99, 123"):
+        horizontal_resistance(terrain.Machine(), CellConditions(soil_code=codes), load_soil_table())
+    codes = codes.astype(float)
+    codes[1, 2], codes[6, 9] = 3.5, 4.25
+    with pytest.raises(ValueError, match=r"\[3.5, 4.25\]"):
+        horizontal_resistance(terrain.Machine(), CellConditions(soil_code=codes), load_soil_table())
