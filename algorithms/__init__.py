@@ -4,6 +4,7 @@ from .costsurface import CostSurfaceAlgorithm
 from .frostdepth import FrostDepthAlgorithm
 from .icebearing import IceBearingAlgorithm
 from .machinereport import MachineReportAlgorithm
+from .optimalroute import OptimalRouteAlgorithm
 from .sensitivity import SensitivityAlgorithm
 from .standstoroad import StandsToRoadAlgorithm
 
@@ -14,4 +15,5 @@ ALGORITHMS = [
     FrostDepthAlgorithm,
     IceBearingAlgorithm,
     SensitivityAlgorithm,
+    OptimalRouteAlgorithm,
 ]

@@ -1,0 +1,337 @@
+"""terrainmobility:optimalroute — the optimal off-road route (§7, issue 5).
+
+Thin glue: read the DEM, the horizontal resistance F_b (Cost surface output) and the
+optional coefficient of disadvantage aligned to the DEM grid (:mod:`.raster_io`),
+reproject the start and end points into the DEM CRS, call
+:func:`model.route.routes_to_nearest_end` (one reverse multi-source search from the
+ends; exact on the directed grid) or :func:`model.route.routes_to_every_end`, and
+write the routes (lines), the accumulated cost raster (cost from each cell to the
+nearest end) and the backlink raster (direction code of the first move toward it).
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+import tempfile
+
+import numpy as np
+from qgis.core import (
+    QgsCoordinateTransform,
+    QgsFeature,
+    QgsFeatureSink,
+    QgsField,
+    QgsFields,
+    QgsGeometry,
+    QgsLineString,
+    QgsPoint,
+    QgsProcessing,
+    QgsProcessingException,
+    QgsProcessingParameterBoolean,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFeatureSource,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterRasterDestination,
+    QgsProcessingParameterRasterLayer,
+    QgsProcessingUtils,
+    QgsWkbTypes,
+)
+from qgis.PyQt.QtCore import QVariant
+
+from ..i18n_support import tr
+from ..model import route as mroute
+from ..model.machine import machine_summary
+from ..model.parameters import DEFAULTS
+from . import raster_io as rio
+from . import styling
+from .base import _POST_PROCESSORS, TerrainMobilityAlgorithm, _StylePostProcessor
+from .machine_params import add_machine_parameters, machine_from_parameters, machine_help, machine_problems
+from .standstoroad import cell_centre, cell_of_point, routes_style
+
+DEM = "DEM"
+RESISTANCE = "RESISTANCE"
+START_POINTS = "START_POINTS"
+END_POINTS = "END_POINTS"
+NEIGHBOURS = "NEIGHBOURS"
+COST = "COST"
+LATERAL_LIMIT_DEG = "LATERAL_LIMIT_DEG"
+DISADVANTAGE = "DISADVANTAGE"
+EVERY_END = "ROUTE_TO_EVERY_END"
+OUTPUT_ROUTES = "OUTPUT_ROUTES"
+OUTPUT_ACCUMULATED = "OUTPUT_ACCUMULATED"
+OUTPUT_BACKLINK = "OUTPUT_BACKLINK"
+
+NEIGHBOUR_OPTIONS = ("8", "16")
+COST_OPTIONS = tuple(mroute.COST_KINDS)
+STAT_FIELDS = ("cost", "length_m", "surface_length_m", "energy_kj", "time_s", "max_slope_deg", "max_lateral_deg",
+               "mean_speed_m_s")
+FLOAT_NODATA = -9999.0
+BACKLINK_NODATA = -1
+
+
+class OptimalRouteAlgorithm(TerrainMobilityAlgorithm):
+    ALG_ID = "optimalroute"
+    GROUP_ID = "routing"
+    TAGS = "route,least cost,optimal route,off-road,cost distance,anisotropic,r.walk,forwarder,harvester"
+
+    def displayName(self):  # noqa: N802
+        return tr("Optimal off-road route")
+
+    def shortHelpString(self):  # noqa: N802
+        return tr(
+            "<p>The cheapest route of the machine across the terrain (§7): every move to one of the 8 "
+            "neighbours (or 16 with knight moves) is priced in its direction of travel. For a move a→b: "
+            "surface distance <b>s = √(h² + Δz²)</b> [m]; along-move slope α → slope resistance "
+            "<b>F_G = μ_G(α)·W</b> (table 3.1, gentle downhill expulsive) [kN]; "
+            "<b>F = F_G + ½(F_b(a) + F_b(b))</b>, at least F_min = 0.015·W (paved road) [kN]; "
+            "<b>energy = s·F</b> [kJ] or <b>time = s / v</b> [s] with v = min(v_max, P_net/F) [m/s]; "
+            "both multiplied by the mean coefficient of disadvantage of a and b (≥ 0.1).</p>"
+            "<p><b>No-go moves</b>: a lateral inclination across the move above the limit (default 8.5°) "
+            "at a or at b; P_net/F below 0.1 m/s (eq 2.11); a no-go cell (resistance nodata, DEM nodata, "
+            "forbidden disadvantage) at a, at b, or — for diagonal and knight moves — in a cell the move "
+            "passes, so a forbidden line is never jumped.</p>"
+            "<p><b>Inputs</b>: DEM in a projected CRS (metres; a geographic DEM is refused); RESISTANCE = "
+            "the Cost surface output F_b [kN], nodata = no-go; optional DISADVANTAGE raster (Cost surface "
+            "diagnostic, nodata = forbidden). Rasters are aligned to the DEM grid with GDAL (nearest). "
+            "Start and end points in any CRS are reprojected.</p>"
+            "<p><b>Routes</b>: each start gets the cheapest route to any end (one exact search from all "
+            "ends over the reversed moves), or with <i>route to every end</i> one route per start and end. "
+            "OUTPUT_ROUTES attributes: start_id, end_id (feature ids), cost (kJ or s, with disadvantage), "
+            "length_m (horizontal), surface_length_m, energy_kj (Σ s·F), time_s (Σ s/v), max_slope_deg "
+            "(largest |α|), max_lateral_deg, mean_speed_m_s (surface length / time), status (ok/error) and "
+            "message (why a start has no route: outside the DEM, on nodata, in a no-go cell, or no route "
+            "possible).</p>"
+            "<p><b>Rasters</b>: OUTPUT_ACCUMULATED = cost of the cheapest route from each cell to the nearest "
+            "end (nodata where no route); OUTPUT_BACKLINK = direction code of the first move of that route "
+            "(0 E, 1 NE, 2 N, 3 NW, 4 W, 5 SW, 6 S, 7 SE; knight moves 8 ENE, 9 NNE, 10 NNW, 11 WNW, 12 WSW, "
+            "13 SSW, 14 SSE, 15 ESE; −1 at the ends and where no route).</p>"
+        ) + machine_help()
+
+    def supportedOutputRasterLayerExtensions(self):  # noqa: N802
+        return ["tif"]
+
+    def initAlgorithm(self, config=None):  # noqa: N802
+        self.addParameter(QgsProcessingParameterRasterLayer(DEM, tr("DEM (metres, projected CRS): defines the grid")))
+        self.addParameter(QgsProcessingParameterRasterLayer(
+            RESISTANCE, tr("Horizontal resistance F_b [kN] (Cost surface output; nodata = no-go)")))
+        self.addParameter(QgsProcessingParameterFeatureSource(
+            START_POINTS, tr("Start points"), [QgsProcessing.TypeVectorPoint]))
+        self.addParameter(QgsProcessingParameterFeatureSource(
+            END_POINTS, tr("End points"), [QgsProcessing.TypeVectorPoint]))
+        p = QgsProcessingParameterEnum(NEIGHBOURS, tr("Moves: 8 neighbours or 16 (with knight moves)"),
+                                       options=list(NEIGHBOUR_OPTIONS), defaultValue="16")
+        p.setUsesStaticStrings(True)
+        self.addParameter(p)
+        p = QgsProcessingParameterEnum(COST, tr("Cost to minimise: energy (kJ) or time (s)"),
+                                       options=list(COST_OPTIONS), defaultValue="energy")
+        p.setUsesStaticStrings(True)
+        self.addParameter(p)
+        self.addParameter(QgsProcessingParameterNumber(
+            LATERAL_LIMIT_DEG, tr("Lateral inclination limit [°] (§3.1.1)"), QgsProcessingParameterNumber.Double,
+            defaultValue=DEFAULTS.lateral_limit_deg, minValue=0.0, maxValue=90.0))
+        add_machine_parameters(self)
+        self.addParameter(QgsProcessingParameterRasterLayer(
+            DISADVANTAGE, tr("Coefficient of disadvantage raster (nodata = forbidden)"), optional=True))
+        self.addParameter(QgsProcessingParameterBoolean(
+            EVERY_END, tr("Route from every start to every end (else: to the cheapest end)"), defaultValue=False))
+        self.addParameter(QgsProcessingParameterFeatureSink(OUTPUT_ROUTES, tr("Optimal routes"),
+                                                            QgsProcessing.TypeVectorLine))
+        self.addParameter(QgsProcessingParameterRasterDestination(
+            OUTPUT_ACCUMULATED, tr("Accumulated cost to the nearest end")))
+        self.addParameter(QgsProcessingParameterRasterDestination(
+            OUTPUT_BACKLINK, tr("Backlink (direction of the first move)")))
+
+    def check_parameters(self, parameters, context):
+        return list(machine_problems(self, parameters, context))
+
+    # ------------------------------------------------------------------------ running
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        problems = self.check_parameters(parameters, context)
+        if problems:
+            self.fail("\n".join(problems))
+        workdir = tempfile.mkdtemp(prefix="optimalroute_", dir=QgsProcessingUtils.tempFolder())
+        try:
+            return self._run(parameters, context, feedback, workdir)
+        finally:
+            shutil.rmtree(workdir, ignore_errors=True)
+
+    def _raster_path(self, parameters, name, context) -> str:
+        layer = self.parameterAsRasterLayer(parameters, name, context)
+        if layer is None or not layer.isValid():
+            self.fail(tr("{0}: the raster layer could not be read.").format(name))
+        if layer.providerType() != "gdal":
+            self.fail(tr("{0}: only file rasters (GDAL) are supported, not '{1}'.").format(name, layer.providerType()))
+        return layer.source()
+
+    def _read_aligned(self, parameters, name, context, grid, workdir):
+        path = self._raster_path(parameters, name, context)
+        try:
+            return rio.read_full(rio.align_raster(path, grid, "nearest", workdir=workdir))
+        except rio.RasterIOError as exc:
+            self.fail(tr("{0}: {1}").format(name, str(exc)))
+
+    def _points(self, parameters, name, context, dem_crs, grid, feedback):
+        """[(feature id, (row, col) or None, problem)] of a point layer, in the DEM grid."""
+        source = self.parameterAsSource(parameters, name, context)
+        if source is None:
+            self.fail(tr("{0}: the point layer could not be read.").format(name))
+        ct = QgsCoordinateTransform(source.sourceCrs(), dem_crs, context.transformContext())
+        what = tr("start") if name == START_POINTS else tr("end")
+        out = []
+        for f in source.getFeatures():
+            fid = f.id()
+            if not f.hasGeometry() or f.geometry().isEmpty():
+                out.append((fid, None, tr("{0} {1} has no geometry").format(what, fid)))
+                continue
+            g = QgsGeometry(f.geometry())
+            try:
+                g.transform(ct)
+            except Exception as exc:  # QgsCsException
+                out.append((fid, None, tr("{0} {1} cannot be reprojected to the DEM CRS: {2}").format(what, fid, exc)))
+                continue
+            if g.isMultipart():
+                pts = g.asMultiPoint()
+                if len(pts) > 1:
+                    feedback.pushWarning(tr("{0} {1} is a multipoint: its first point is used.").format(what, fid))
+                pt = pts[0]
+            else:
+                pt = g.asPoint()
+            cell = cell_of_point(pt.x(), pt.y(), grid.geotransform, (grid.ysize, grid.xsize))
+            out.append((fid, cell, None if cell else tr("{0} {1} is outside the DEM").format(what, fid)))
+        if not out:
+            self.fail(tr("{0}: the layer has no features.").format(name))
+        return out
+
+    def _run(self, parameters, context, feedback, workdir):
+        machine = machine_from_parameters(self, parameters, context)
+        summary = machine_summary(machine)
+        neighbours = int(self.parameterAsEnumString(parameters, NEIGHBOURS, context) or 16)
+        cost_kind = self.parameterAsEnumString(parameters, COST, context) or "energy"
+        lateral = self.parameterAsDouble(parameters, LATERAL_LIMIT_DEG, context)
+        every = self.parameterAsBoolean(parameters, EVERY_END, context)
+
+        dem_layer = self.parameterAsRasterLayer(parameters, DEM, context)
+        self.require_projected(dem_layer, "DEM")
+        dem_path = self._raster_path(parameters, DEM, context)
+        try:
+            grid = rio.grid_from_raster(dem_path)
+            dem, dem_nd = rio.read_full(rio.align_raster(dem_path, grid, "bilinear", workdir=workdir))
+        except rio.RasterIOError as exc:
+            self.fail(tr("DEM: {0}").format(str(exc)))
+        dem_crs = dem_layer.crs()
+        z = np.where(dem_nd, np.nan, dem.astype(float))
+        res, res_nd = self._read_aligned(parameters, RESISTANCE, context, grid, workdir)
+        fb = np.where(res_nd, np.inf, res.astype(float))
+        dis = None
+        if self.is_set(parameters, DISADVANTAGE):
+            d, d_nd = self._read_aligned(parameters, DISADVANTAGE, context, grid, workdir)
+            dis = np.where(d_nd, np.inf, d.astype(float))
+        feedback.pushInfo(tr("Grid: {0} × {1} cells of {2:g} × {3:g} m; W = {4:.1f} kN, P_net = {5:.1f} kW, "
+                             "F_min = {6:.2f} kN.").format(grid.xsize, grid.ysize, grid.cell_size_x,
+                                                            grid.cell_size_y, summary["W_TOTAL_KN"],
+                                                            summary["NET_POWER_KW"], summary["F_MIN_KN"]))
+        try:
+            surface = mroute.prepare_surface(
+                z, fb, (grid.cell_size_x, grid.cell_size_y), weight_kn=summary["W_TOTAL_KN"],
+                net_power_kw=summary["NET_POWER_KW"], max_speed_m_s=machine.max_speed_m_s,
+                neighbours=neighbours, cost=cost_kind, lateral_limit_deg=lateral, disadvantage=dis)
+        except ValueError as exc:
+            self.fail(str(exc))
+        feedback.setProgress(10)
+
+        starts = self._points(parameters, START_POINTS, context, dem_crs, grid, feedback)
+        ends = self._points(parameters, END_POINTS, context, dem_crs, grid, feedback)
+        # cells on the grid; the model says which are nodata / no-go
+        start_cells = [c if c else (-1, -1) for _, c, _ in starts]
+        end_cells = [c if c else (-1, -1) for _, c, _ in ends]
+        for _fid, cell, problem in ends:  # start problems are reported with their route
+            why = problem or surface.cell_status(*cell)
+            if why:
+                feedback.reportError(problem or tr("end {0} is {1}").format(_fid, why), fatalError=False)
+        if feedback.isCanceled():
+            self.fail(tr("Canceled: no output written."))
+
+        routes, acc = mroute.routes_to_nearest_end(surface, start_cells, end_cells)
+        feedback.setProgress(70)
+        if every:
+            routes = mroute.routes_to_every_end(surface, start_cells, end_cells)
+        feedback.setProgress(85)
+
+        # --- routes --------------------------------------------------------------------
+        fields = QgsFields()
+        fields.append(QgsField("start_id", QVariant.LongLong))
+        fields.append(QgsField("end_id", QVariant.LongLong))
+        for name in STAT_FIELDS:
+            fields.append(QgsField(name, QVariant.Double))
+        fields.append(QgsField("status", QVariant.String))
+        fields.append(QgsField("message", QVariant.String))
+        sink, dest = self.parameterAsSink(parameters, OUTPUT_ROUTES, context, fields, QgsWkbTypes.LineString, dem_crs)
+        if sink is None:
+            raise QgsProcessingException(self.invalidSinkError(parameters, OUTPUT_ROUTES))
+        n_ok = 0
+        for r in routes:
+            sid = starts[r.start_index][0]
+            eid = ends[r.end_index][0] if r.end_index >= 0 else None
+            f = QgsFeature(fields)
+            if r.status == "ok":
+                n_ok += 1
+                pts = [QgsPoint(*cell_centre(rr, cc, grid.geotransform)) for rr, cc in r.path]
+                if len(pts) == 1:
+                    pts.append(QgsPoint(pts[0].x(), pts[0].y()))
+                f.setGeometry(QgsGeometry(QgsLineString(pts)))
+                f.setAttributes([sid, eid] + [float(r.stats[k]) for k in STAT_FIELDS] + ["ok", ""])
+            else:
+                msg = self._message(r.message, starts, ends, r, surface)
+                feedback.reportError(msg, fatalError=False)
+                f.setAttributes([sid, eid] + [None] * len(STAT_FIELDS) + ["error", msg])
+            sink.addFeature(f, QgsFeatureSink.FastInsert)
+        feedback.pushInfo(tr("{0} of {1} routes found.").format(n_ok, len(routes)))
+
+        # --- rasters -------------------------------------------------------------------
+        acc_path = self.parameterAsOutputLayer(parameters, OUTPUT_ACCUMULATED, context)
+        back_path = self.parameterAsOutputLayer(parameters, OUTPUT_BACKLINK, context)
+        if acc is not None:
+            cost = np.where(np.isfinite(acc.cost), acc.cost, np.nan)
+            back = acc.backlink.astype(np.int16)
+        else:
+            cost = np.full(surface.shape, np.nan)
+            back = np.full(surface.shape, BACKLINK_NODATA, np.int16)
+
+        def block(arrays, masks, win):
+            sl = slice(win.row_off, win.row_off + win.n_rows)
+            return {OUTPUT_ACCUMULATED: cost[sl], OUTPUT_BACKLINK: back[sl]}
+
+        outputs = {OUTPUT_ACCUMULATED: rio.OutputSpec(acc_path, "float64", FLOAT_NODATA, 1, (f"{cost_kind} cost",)),
+                   OUTPUT_BACKLINK: rio.OutputSpec(back_path, "int16", BACKLINK_NODATA, 1, ("direction code",))}
+        try:
+            written = rio.process_blocks({}, outputs, block, grid, feedback=feedback, progress_range=(85.0, 100.0))
+        except rio.ProcessingCanceled:
+            self.fail(tr("Canceled: no output written."))
+        finite = cost[np.isfinite(cost)]
+        rng = (float(finite.min()), float(finite.max())) if finite.size else None
+        self.load_on_completion(context, written[OUTPUT_ACCUMULATED], tr("Accumulated cost to the nearest end"),
+                                OUTPUT_ACCUMULATED, style=styling.pseudocolor_style(rng))
+        self.load_on_completion(context, written[OUTPUT_BACKLINK], tr("Backlink (direction code)"), OUTPUT_BACKLINK)
+        if dest and context.willLoadLayerOnCompletion(dest):
+            post = _StylePostProcessor(routes_style)
+            _POST_PROCESSORS.append(post)
+            context.layerToLoadOnCompletionDetails(dest).setPostProcessor(post)
+        return {OUTPUT_ROUTES: dest, OUTPUT_ACCUMULATED: written[OUTPUT_ACCUMULATED],
+                OUTPUT_BACKLINK: written[OUTPUT_BACKLINK]}
+
+    @staticmethod
+    def _message(model_msg, starts, ends, route, surface):
+        """The model numbers points 0…n−1; say feature ids, and keep the reason."""
+        if starts[route.start_index][2]:
+            return starts[route.start_index][2]
+        if route.end_index >= 0 and ends[route.end_index][2]:
+            return ends[route.end_index][2]
+        if "no usable end point" in model_msg:
+            bad = [e[2] or tr("end {0} is {1}").format(e[0], surface.cell_status(*e[1])) for e in ends]
+            return tr("no usable end point: {0}").format("; ".join(bad))
+        msg = re.sub(rf"\bstart {route.start_index}\b", tr("start {0}").format(starts[route.start_index][0]),
+                     model_msg)
+        if route.end_index >= 0:
+            msg = re.sub(rf"\bend {route.end_index}\b", tr("end {0}").format(ends[route.end_index][0]), msg)
+        return msg

@@ -1,0 +1,188 @@
+"""terrainmobility:optimalroute on tiny generated rasters: routes equal the model's, go/no-go respected,
+bad input reported per start, other CRS reprojected, geographic DEM refused."""
+
+import math
+
+import numpy as np
+import pytest
+from osgeo import gdal, osr
+from qgis.core import QgsFeature, QgsGeometry, QgsPointXY, QgsProcessingException, QgsVectorLayer
+
+from terrain_mobility.algorithms import raster_io as rio
+from terrain_mobility.model import route as mroute
+from terrain_mobility.model.machine import machine_summary
+from terrain_mobility.model.machine_io import preset_ids, preset_machine
+
+gdal.UseExceptions()
+
+X0, Y0, CELL = 500000.0, 7000000.0, 10.0
+SHAPE = (30, 40)
+NODATA = -9999.0
+
+
+def write_tif(path, a, epsg=3067, gt=None):
+    ds = gdal.GetDriverByName("GTiff").Create(str(path), a.shape[1], a.shape[0], 1, gdal.GDT_Float32)
+    ds.SetGeoTransform(gt or (X0, CELL, 0, Y0, 0, -CELL))
+    srs = osr.SpatialReference()
+    srs.ImportFromEPSG(epsg)
+    ds.SetProjection(srs.ExportToWkt())
+    b = ds.GetRasterBand(1)
+    b.SetNoDataValue(NODATA)
+    b.WriteArray(np.where(np.isfinite(a), a, NODATA))
+    ds = None
+    return str(path)
+
+
+def centre(r, c):
+    return X0 + (c + 0.5) * CELL, Y0 - (r + 0.5) * CELL
+
+
+def points(cells, crs="EPSG:3067", transform=None):
+    lyr = QgsVectorLayer(f"Point?crs={crs}", "pts", "memory")
+    feats = []
+    for r, c in cells:
+        x, y = centre(r, c) if transform is None else transform(*centre(r, c))
+        f = QgsFeature()
+        f.setGeometry(QgsGeometry.fromPointXY(QgsPointXY(x, y)))
+        feats.append(f)
+    lyr.dataProvider().addFeatures(feats)
+    return lyr
+
+
+@pytest.fixture()
+def rasters(tmp_path):
+    rr, cc = np.mgrid[0:SHAPE[0], 0:SHAPE[1]]
+    z = 100.0 + 0.3 * cc + 0.1 * rr  # gentle ramp: E uphill 1.7°
+    fb = np.full(SHAPE, 20.0)
+    fb[0:24, 20] = np.nan          # a no-go wall with a gap at rows 24-29
+    return {"z": z, "fb": fb, "dem": write_tif(tmp_path / "dem.tif", z), "res": write_tif(tmp_path / "res.tif", fb),
+            "dir": tmp_path}
+
+
+def run(run_alg, rasters, starts, ends, **extra):
+    d = rasters["dir"]
+    params = {"DEM": rasters["dem"], "RESISTANCE": rasters["res"], "START_POINTS": starts, "END_POINTS": ends,
+              "NEIGHBOURS": "16", "COST": "energy", "LATERAL_LIMIT_DEG": 8.5,
+              "OUTPUT_ROUTES": "memory:", "OUTPUT_ACCUMULATED": str(d / "acc.tif"),
+              "OUTPUT_BACKLINK": str(d / "back.tif")}
+    params.update(extra)
+    out = run_alg("optimalroute", params)
+    layer = out["OUTPUT_ROUTES"]
+    if isinstance(layer, str):
+        layer = QgsVectorLayer(layer, "routes", "ogr")
+    feats = sorted(layer.getFeatures(), key=lambda f: (f["start_id"], f["end_id"] or 0))
+    return out, feats
+
+
+def model_surface(rasters, nb=16, cost="energy"):
+    m = preset_machine(preset_ids()[0])
+    s = machine_summary(m)
+    z = rasters["z"].astype(np.float32).astype(float)  # as stored in the Float32 GeoTIFF
+    fb = np.where(np.isnan(rasters["fb"]), np.inf, rasters["fb"])
+    return mroute.prepare_surface(z, fb, (CELL, CELL), weight_kn=s["W_TOTAL_KN"], net_power_kw=s["NET_POWER_KW"],
+                                  max_speed_m_s=m.max_speed_m_s, neighbours=nb, cost=cost)
+
+
+def cells_of(feature):
+    out = []
+    for p in feature.geometry().asPolyline():
+        out.append((int(math.floor((Y0 - p.y()) / CELL)), int(math.floor((p.x() - X0) / CELL))))
+    return out
+
+
+def test_route_equals_model_and_avoids_the_wall(run_alg, rasters):
+    starts, ends = [(5, 5)], [(5, 35)]
+    out, feats = run(run_alg, rasters, points(starts), points(ends))
+    assert len(feats) == 1
+    f = feats[0]
+    assert f["status"] == "ok" and f["end_id"] is not None
+    ref = mroute.route_point_to_point(model_surface(rasters), starts[0], ends[0])
+    assert f["cost"] == pytest.approx(ref.cost, rel=1e-9)
+    for k in ("length_m", "surface_length_m", "energy_kj", "time_s", "max_slope_deg", "max_lateral_deg",
+              "mean_speed_m_s"):
+        assert f[k] == pytest.approx(ref.stats[k], rel=1e-9), k
+    path = cells_of(f)
+    assert path[0] == starts[0] and path[-1] == ends[0]
+    assert all(not np.isnan(rasters["fb"][r, c]) for r, c in path)
+    assert max(r for r, _ in path) >= 24  # through the gap
+    # accumulated raster: cost from each cell to the nearest end; backlink codes 0..15 / nodata
+    acc, acc_nd = rio.read_full(out["OUTPUT_ACCUMULATED"])
+    assert acc[starts[0]] == pytest.approx(ref.cost, rel=1e-9)
+    assert acc[ends[0]] == 0.0 and acc_nd[0:24, 20].all()
+    back, back_nd = rio.read_full(out["OUTPUT_BACKLINK"])
+    assert back_nd[ends[0]] and set(np.unique(back[~back_nd])) <= set(range(16))
+
+
+def test_nearest_end_and_every_end(run_alg, rasters):
+    starts, ends = [(5, 5), (28, 38)], [(2, 30), (8, 8), (27, 36)]
+    _, feats = run(run_alg, rasters, points(starts), points(ends))
+    assert [f["status"] for f in feats] == ["ok", "ok"]
+    end_ids = [f["end_id"] for f in feats]
+    _, every = run(run_alg, rasters, points(starts), points(ends), ROUTE_TO_EVERY_END=True)
+    assert len(every) == 6 and all(f["status"] == "ok" for f in every)
+    for f in feats:
+        mine = [g["cost"] for g in every if g["start_id"] == f["start_id"]]
+        assert f["cost"] == pytest.approx(min(mine), rel=1e-9)
+    assert end_ids[0] != end_ids[1]
+
+
+def test_bad_points_reported_per_start_others_still_routed(run_alg, rasters):
+    lyr = points([(5, 5), (10, 20), (3, 3)])
+    f = QgsFeature()
+    f.setGeometry(QgsGeometry.fromPointXY(QgsPointXY(X0 - 500.0, Y0 + 500.0)))  # outside the DEM
+    lyr.dataProvider().addFeatures([f])
+    _, feats = run(run_alg, rasters, lyr, points([(5, 35)]))
+    status = {g["start_id"]: (g["status"], g["message"]) for g in feats}
+    ids = sorted(status)
+    assert status[ids[0]][0] == "ok" and status[ids[2]][0] == "ok"
+    assert status[ids[1]][0] == "error" and "no-go" in status[ids[1]][1]
+    assert status[ids[3]][0] == "error" and "outside the DEM" in status[ids[3]][1]
+
+
+def test_end_on_nodata_says_so(run_alg, rasters):
+    _, feats = run(run_alg, rasters, points([(5, 5)]), points([(0, 20)]))
+    assert feats[0]["status"] == "error" and "no-go" in feats[0]["message"]
+
+
+def test_points_in_another_crs_are_reprojected(run_alg, rasters):
+    src, dst = osr.SpatialReference(), osr.SpatialReference()
+    src.ImportFromEPSG(3067)
+    dst.ImportFromEPSG(4326)
+    for s in (src, dst):
+        s.SetAxisMappingStrategy(osr.OAMS_TRADITIONAL_GIS_ORDER)
+    ct = osr.CoordinateTransformation(src, dst)
+
+    def to_wgs(x, y):
+        lon, lat, _ = ct.TransformPoint(x, y)
+        return lon, lat
+
+    _, a = run(run_alg, rasters, points([(5, 5)]), points([(5, 35)]))
+    _, b = run(run_alg, rasters, points([(5, 5)], "EPSG:4326", to_wgs), points([(5, 35)], "EPSG:4326", to_wgs))
+    assert b[0]["status"] == "ok"
+    assert b[0]["cost"] == pytest.approx(a[0]["cost"], rel=1e-9)
+
+
+def test_time_cost_and_8_neighbours(run_alg, rasters):
+    _, feats = run(run_alg, rasters, points([(5, 5)]), points([(5, 15)]), NEIGHBOURS="8", COST="time")
+    ref = mroute.route_point_to_point(model_surface(rasters, nb=8, cost="time"), (5, 5), (5, 15))
+    assert feats[0]["cost"] == pytest.approx(ref.cost, rel=1e-9)
+    assert feats[0]["cost"] == pytest.approx(feats[0]["time_s"], rel=1e-9)  # no disadvantage
+
+
+def test_disadvantage_forbidden_cells_are_avoided(run_alg, rasters):
+    k = np.ones(SHAPE)
+    k[:, 10] = np.nan  # nodata = forbidden: a full wall
+    k[15, 10] = 1.0    # with one gap
+    path_k = write_tif(rasters["dir"] / "dis.tif", k)
+    _, feats = run(run_alg, rasters, points([(5, 5)]), points([(5, 15)]), DISADVANTAGE=path_k)
+    assert feats[0]["status"] == "ok"
+    assert (15, 10) in cells_of(feats[0])
+
+
+def test_empty_layer_and_geographic_dem_are_refused(run_alg, rasters, tmp_path):
+    empty = QgsVectorLayer("Point?crs=EPSG:3067", "e", "memory")
+    with pytest.raises(QgsProcessingException):
+        run(run_alg, rasters, empty, points([(5, 35)]))
+    geo = write_tif(tmp_path / "geo.tif", rasters["z"], epsg=4326, gt=(24.0, 0.0002, 0, 61.0, 0, -0.0001))
+    with pytest.raises(QgsProcessingException, match="geographic"):
+        run(run_alg, dict(rasters, dem=geo), points([(5, 5)]), points([(5, 35)]))
