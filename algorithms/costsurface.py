@@ -48,6 +48,7 @@ from ..model.terrain import CellConditions, horizontal_resistance
 from . import raster_io as rio
 from . import styling
 from .base import TerrainMobilityAlgorithm
+from .help_text import reason_legend
 from .machine_params import add_machine_parameters, machine_from_parameters, machine_help, machine_problems
 
 DEM = "DEM"
@@ -155,7 +156,15 @@ class CostSurfaceAlgorithm(TerrainMobilityAlgorithm):
             "<p>Optional diagnostics: rolling coefficient, sinkage and safe wheel load (band 1 front "
             "axle, band 2 rear axle), where tyre chains are needed, and the coefficient of disadvantage "
             "raster for the route algorithm's DISADVANTAGE input (forbidden = nodata).</p>"
-        ) + machine_help()
+        ) + tr(
+            "<p><b>Conditions and the paper</b>: soil water content (%) lowers the shear strength (§3.2.4, "
+            "eq 3.21, table 3.6); the safe wheel load comes from plasticity theory (eq 3.10–3.16), on "
+            "frozen ground from the frost plate (eq 3.22–3.23, frost depth in m); sinkage and rolling "
+            "resistance follow eq 3.17–3.20; snow depth (m) gives the snow resistance F_S (eq 3.5 low, "
+            "3.6 high density) and is no-go above 30 % of the tyre diameter (50 % with chains, §3.2.1); "
+            "obstacles (summed height per metre, m/m) give μ_o (eq 3.4) and the highest obstacle (m) is "
+            "no-go above the ground clearance (§3.1.2); lake ice follows table 3.7 (§3.2.6).</p>"
+        ) + reason_legend() + machine_help()
 
     def supportedOutputRasterLayerExtensions(self):  # noqa: N802
         return ["tif"]
