@@ -54,151 +54,156 @@
         <translation>Taso {0} on maantieteellisessä koordinaattijärjestelmässä ({1}, asteina). Maastoliikkuvuus tarvitsee metrit: projisoi taso ensin tasokoordinaatistoon, esimerkiksi ETRS-TM35FIN (EPSG:3067), valikosta Rasteri ▸ Projektiot ▸ Muunna (uudelleenprojisoi).</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="103"/>
-        <location filename="../algorithms/costsurface.py" line="103"/>
-        <location filename="../algorithms/costsurface.py" line="103"/>
-        <location filename="../algorithms/costsurface.py" line="103"/>
+        <location filename="../algorithms/costsurface.py" line="104"/>
+        <location filename="../algorithms/costsurface.py" line="104"/>
+        <location filename="../algorithms/costsurface.py" line="104"/>
+        <location filename="../algorithms/costsurface.py" line="104"/>
         <source>Soil water content</source>
         <translation>Maan vesipitoisuus</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="104"/>
-        <location filename="../algorithms/costsurface.py" line="104"/>
-        <location filename="../algorithms/costsurface.py" line="104"/>
-        <location filename="../algorithms/costsurface.py" line="104"/>
+        <location filename="../algorithms/costsurface.py" line="105"/>
+        <location filename="../algorithms/costsurface.py" line="105"/>
+        <location filename="../algorithms/costsurface.py" line="105"/>
+        <location filename="../algorithms/costsurface.py" line="105"/>
         <source>Snow depth</source>
         <translation>Lumensyvyys</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="105"/>
-        <location filename="../algorithms/costsurface.py" line="105"/>
-        <location filename="../algorithms/costsurface.py" line="105"/>
-        <location filename="../algorithms/costsurface.py" line="105"/>
+        <location filename="../algorithms/costsurface.py" line="106"/>
+        <location filename="../algorithms/costsurface.py" line="106"/>
+        <location filename="../algorithms/costsurface.py" line="106"/>
+        <location filename="../algorithms/costsurface.py" line="106"/>
         <location filename="../algorithms/frostdepth.py" line="109"/>
         <source>Frost depth</source>
         <translation>Roudan syvyys</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="106"/>
-        <location filename="../algorithms/costsurface.py" line="106"/>
-        <location filename="../algorithms/costsurface.py" line="106"/>
-        <location filename="../algorithms/costsurface.py" line="106"/>
+        <location filename="../algorithms/costsurface.py" line="107"/>
+        <location filename="../algorithms/costsurface.py" line="107"/>
+        <location filename="../algorithms/costsurface.py" line="107"/>
+        <location filename="../algorithms/costsurface.py" line="107"/>
         <source>Obstacles (summed height per metre travelled)</source>
         <translation>Esteet (yhteenlaskettu korkeus ajettua metriä kohti)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="108"/>
-        <location filename="../algorithms/costsurface.py" line="108"/>
-        <location filename="../algorithms/costsurface.py" line="108"/>
-        <location filename="../algorithms/costsurface.py" line="108"/>
+        <location filename="../algorithms/costsurface.py" line="109"/>
+        <location filename="../algorithms/costsurface.py" line="109"/>
+        <location filename="../algorithms/costsurface.py" line="109"/>
+        <location filename="../algorithms/costsurface.py" line="109"/>
         <source>Highest obstacle</source>
         <translation>Korkein este</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="113"/>
-        <location filename="../algorithms/costsurface.py" line="225"/>
+        <location filename="../algorithms/costsurface.py" line="114"/>
+        <location filename="../algorithms/costsurface.py" line="234"/>
         <source>Rolling resistance coefficient μ_R (band 1 front, 2 rear)</source>
         <translation>Vierintävastuskerroin μ_R (kanava 1 etu, 2 taka)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="115"/>
-        <location filename="../algorithms/costsurface.py" line="225"/>
+        <location filename="../algorithms/costsurface.py" line="116"/>
+        <location filename="../algorithms/costsurface.py" line="234"/>
         <source>Sinkage z [m] (band 1 front, 2 rear)</source>
         <translation>Uppouma z [m] (kanava 1 etu, 2 taka)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="117"/>
-        <location filename="../algorithms/costsurface.py" line="225"/>
+        <location filename="../algorithms/costsurface.py" line="118"/>
+        <location filename="../algorithms/costsurface.py" line="234"/>
         <source>Safe wheel load W_imax [kN] (band 1 front, 2 rear)</source>
         <translation>Turvallinen pyöräkuorma W_imax [kN] (kanava 1 etu, 2 taka)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="119"/>
-        <location filename="../algorithms/costsurface.py" line="225"/>
+        <location filename="../algorithms/costsurface.py" line="120"/>
+        <location filename="../algorithms/costsurface.py" line="234"/>
         <source>Tyre chains needed (1 = yes)</source>
         <translation>Rengasketjut tarvitaan (1 = kyllä)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="120"/>
-        <location filename="../algorithms/costsurface.py" line="225"/>
+        <location filename="../algorithms/costsurface.py" line="121"/>
+        <location filename="../algorithms/costsurface.py" line="234"/>
         <source>Coefficient of disadvantage (input of the route's DISADVANTAGE)</source>
         <translation>Haittakerroin (reitin DISADVANTAGE-syöte)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="132"/>
+        <location filename="../algorithms/costsurface.py" line="133"/>
         <source>cost surface,friction,resistance,trafficability,soil,snow,frost,ice,no-go,bearing capacity</source>
         <translation>kustannuspinta,kitka,kulkuvastus,ajokelpoisuus,maalaji,lumi,routa,jää,kulkueste,kantavuus,cost surface,friction,resistance,trafficability,soil,snow,frost,ice,no-go,bearing capacity</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="135"/>
+        <location filename="../algorithms/costsurface.py" line="136"/>
         <source>Cost surface (horizontal resistance)</source>
         <translation>Kustannuspinta (vaakasuora kulkuvastus)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="138"/>
+        <location filename="../algorithms/costsurface.py" line="139"/>
         <source>&lt;p&gt;Computes the paper's cost surface of a cell (§7.1, horizontal factor (b)) for one machine: the direction-independent horizontal resistance &lt;b&gt;F_b = rolling + obstacle + snow&lt;/b&gt; (kN), the dimensionless &lt;b&gt;friction F_b / F_min&lt;/b&gt; (F_min = rolling on a paved road, 0.015·W) and the &lt;b&gt;no-go reason&lt;/b&gt; code of every cell (bit flags; 0 = passable; several limits add up). No-go cells are nodata in the resistance and friction rasters. Slope and lateral inclination depend on the direction of travel and are applied by the route algorithm.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Inputs&lt;/b&gt; are aligned to the DEM grid with GDAL (nearest for soil codes, bilinear for moisture/snow/frost/obstacles; other CRS are reprojected). The DEM must be in a projected CRS (metres) unless &lt;i&gt;Reproject a geographic DEM&lt;/i&gt; is ticked. Soil comes from a raster of soil codes or from polygons with a code field; codes must be in the soil table (soils.csv format). Each condition is a constant, or a raster that overrides it; empty moisture means the natural moisture of the soil table. Water polygons use the ice rules (§3.2.6) instead of the soil. Disadvantage polygons carry a coefficient of disadvantage (§3.1.3; a field or an expression that may use &lt;code&gt;@HOUR&lt;/code&gt; or &lt;code&gt;"HOUR"&lt;/code&gt;); an empty value or ≥ 1e9 means forbidden; outside the polygons it is 1; where polygons overlap the largest wins. Clearance polygons (gates, underpasses) hold the maximum passable width and height (m).&lt;/p&gt;&lt;p&gt;Optional diagnostics: rolling coefficient, sinkage and safe wheel load (band 1 front axle, band 2 rear axle), where tyre chains are needed, and the coefficient of disadvantage raster for the route algorithm's DISADVANTAGE input (forbidden = nodata).&lt;/p&gt;</source>
         <translation>&lt;p&gt;Laskee mallin kustannuspinnan solulle (§7.1, vaakatekijä (b)) yhdelle koneelle: suunnasta riippumattoman vaakasuoran kulkuvastuksen &lt;b&gt;F_b = vierintä + esteet + lumi&lt;/b&gt; (kN), dimensiottoman &lt;b&gt;kitkan F_b / F_min&lt;/b&gt; (F_min = vierintävastus päällystetyllä tiellä, 0,015·W) ja jokaisen solun &lt;b&gt;ajokelvottomuuden syykoodin&lt;/b&gt; (bittiliput; 0 = ajettava; useat rajat summautuvat). Ajokelvottomat solut ovat kulkuvastus- ja kitkarastereissa nodata-arvoisia. Kaltevuus ja sivukaltevuus riippuvat ajosuunnasta, ja ne ottaa huomioon reititysalgoritmi.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Syötteet&lt;/b&gt; sovitetaan korkeusmallin hilaan GDALilla (maalajikoodeille lähin naapuri, kosteudelle/lumelle/roudalle/esteille bilineaarinen; muut koordinaattijärjestelmät projisoidaan). Korkeusmallin on oltava tasokoordinaatistossa (metrit), ellei &lt;i&gt;Projisoi maantieteellinen korkeusmalli&lt;/i&gt; ole valittuna. Maalaji saadaan maalajikoodien rasterista tai polygoneista, joilla on koodikenttä; koodien on löydyttävä maalajitaulukosta (soils.csv-muoto). Jokainen olosuhde on vakio tai rasteri, joka korvaa vakion; tyhjä kosteus tarkoittaa maalajitaulukon luonnollista kosteutta. Vesialueilla käytetään maalajin sijaan jään kantavuuden sääntöjä (§3.2.6). Haittapolygoneilla on haittakerroin (§3.1.3; kenttä tai lauseke, jossa voi käyttää &lt;code&gt;@HOUR&lt;/code&gt; tai &lt;code&gt;"HOUR"&lt;/code&gt;); tyhjä arvo tai ≥ 1e9 tarkoittaa kiellettyä; polygonien ulkopuolella kerroin on 1; päällekkäisistä polygoneista suurin ratkaisee. Läpikulkupolygoneissa (portit, alikulut) on suurin sallittu leveys ja korkeus (m).&lt;/p&gt;&lt;p&gt;Valinnaiset diagnostiikkatasot: vierintävastuskerroin, uppouma ja turvallinen pyöräkuorma (kanava 1 etuakseli, kanava 2 taka-akseli), missä rengasketjut tarvitaan, sekä haittakerroinrasteri reititysalgoritmin DISADVANTAGE-syötteeksi (kielletty = nodata).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="172"/>
+        <location filename="../algorithms/costsurface.py" line="159"/>
+        <source>&lt;p&gt;&lt;b&gt;Conditions and the paper&lt;/b&gt;: soil water content (%) lowers the shear strength (§3.2.4, eq 3.21, table 3.6); the safe wheel load comes from plasticity theory (eq 3.10–3.16), on frozen ground from the frost plate (eq 3.22–3.23, frost depth in m); sinkage and rolling resistance follow eq 3.17–3.20; snow depth (m) gives the snow resistance F_S (eq 3.5 low, 3.6 high density) and is no-go above 30 % of the tyre diameter (50 % with chains, §3.2.1); obstacles (summed height per metre, m/m) give μ_o (eq 3.4) and the highest obstacle (m) is no-go above the ground clearance (§3.1.2); lake ice follows table 3.7 (§3.2.6).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Olosuhteet ja malli&lt;/b&gt;: maan vesipitoisuus (%) pienentää leikkauslujuutta (§3.2.4, kaava 3.21, taulukko 3.6); turvallinen pyöräkuorma saadaan plastisuusteoriasta (kaavat 3.10–3.16), roudassa routalaatasta (kaavat 3.22–3.23, roudan syvyys m); uppouma ja vierintävastus noudattavat kaavoja 3.17–3.20; lumensyvyys (m) antaa lumivastuksen F_S (kaava 3.5 pieni, 3.6 suuri tiheys) ja on ajokelvoton yli 30 %:ssa renkaan halkaisijasta (ketjuilla 50 %, §3.2.1); esteet (yhteenlaskettu korkeus metriä kohti, m/m) antavat kertoimen μ_o (kaava 3.4), ja korkein este (m) on ajokelvoton maavaran ylittyessä (§3.1.2); järvijää noudattaa taulukkoa 3.7 (§3.2.6).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/costsurface.py" line="181"/>
         <location filename="../algorithms/optimalroute.py" line="115"/>
         <location filename="../algorithms/standstoroad.py" line="215"/>
         <source>DEM (metres, projected CRS): defines the grid</source>
         <translation>Korkeusmalli (metrit, tasokoordinaatisto): määrää hilan</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="173"/>
+        <location filename="../algorithms/costsurface.py" line="182"/>
         <source>Reproject a geographic DEM to UTM</source>
         <translation>Projisoi maantieteellinen korkeusmalli UTM-tasoon</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="175"/>
+        <location filename="../algorithms/costsurface.py" line="184"/>
         <location filename="../algorithms/soil_params.py" line="48"/>
         <source>Soil code raster</source>
         <translation>Maalajikoodien rasteri</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="176"/>
+        <location filename="../algorithms/costsurface.py" line="185"/>
         <location filename="../algorithms/soil_params.py" line="51"/>
         <source>Soil polygons (instead of the raster)</source>
         <translation>Maalajipolygonit (rasterin sijaan)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="178"/>
+        <location filename="../algorithms/costsurface.py" line="187"/>
         <location filename="../algorithms/soil_params.py" line="54"/>
         <source>Soil code field</source>
         <translation>Maalajikoodin kenttä</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="180"/>
+        <location filename="../algorithms/costsurface.py" line="189"/>
         <location filename="../algorithms/sensitivity.py" line="126"/>
         <location filename="../algorithms/soil_params.py" line="57"/>
         <source>Soil table (CSV, soils.csv format; default: shipped)</source>
         <translation>Maalajitaulukko (CSV, soils.csv-muoto; oletus: mukana tuleva)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="186"/>
+        <location filename="../algorithms/costsurface.py" line="195"/>
         <source>{0} raster [{1}] (overrides the value)</source>
         <translation>{0}, rasteri [{1}] (korvaa arvon)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="188"/>
+        <location filename="../algorithms/costsurface.py" line="197"/>
         <source>Snow density (eq 3.5 low: 35·h, eq 3.6 high: 60·h)</source>
         <translation>Lumen tiheys (kaava 3.5 pieni: 35·h, kaava 3.6 suuri: 60·h)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="192"/>
+        <location filename="../algorithms/costsurface.py" line="201"/>
         <location filename="../algorithms/sensitivity.py" line="139"/>
         <source>Tyre chains fitted</source>
         <translation>Rengasketjut asennettu</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="193"/>
+        <location filename="../algorithms/costsurface.py" line="202"/>
         <source>Water polygons (lakes, rivers): ice rules</source>
         <translation>Vesialueiden polygonit (järvet, joet): jään kantavuus</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="196"/>
+        <location filename="../algorithms/costsurface.py" line="205"/>
         <location filename="../algorithms/icebearing.py" line="46"/>
         <location filename="../algorithms/icebearing.py" line="46"/>
         <location filename="../algorithms/icebearing.py" line="46"/>
@@ -206,7 +211,7 @@
         <translation>Teräsjään paksuus [cm]</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="197"/>
+        <location filename="../algorithms/costsurface.py" line="206"/>
         <location filename="../algorithms/icebearing.py" line="47"/>
         <location filename="../algorithms/icebearing.py" line="47"/>
         <location filename="../algorithms/icebearing.py" line="47"/>
@@ -214,7 +219,7 @@
         <translation>Kohvajään paksuus [cm]</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="198"/>
+        <location filename="../algorithms/costsurface.py" line="207"/>
         <location filename="../algorithms/icebearing.py" line="48"/>
         <location filename="../algorithms/icebearing.py" line="48"/>
         <location filename="../algorithms/icebearing.py" line="48"/>
@@ -222,7 +227,7 @@
         <translation>Päiviä, joiden keskilämpötila on yli 0 °C</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="199"/>
+        <location filename="../algorithms/costsurface.py" line="208"/>
         <location filename="../algorithms/icebearing.py" line="49"/>
         <location filename="../algorithms/icebearing.py" line="49"/>
         <location filename="../algorithms/icebearing.py" line="49"/>
@@ -230,85 +235,85 @@
         <translation>Ilman lämpötila [°C]</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="203"/>
+        <location filename="../algorithms/costsurface.py" line="212"/>
         <source>Disadvantage / forbidden polygons</source>
         <translation>Haitta- / kieltoalueiden polygonit</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="206"/>
+        <location filename="../algorithms/costsurface.py" line="215"/>
         <source>Coefficient of disadvantage (field or expression; may use @HOUR)</source>
         <translation>Haittakerroin (kenttä tai lauseke; voi käyttää muuttujaa @HOUR)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="208"/>
+        <location filename="../algorithms/costsurface.py" line="217"/>
         <source>Hour of the day (for the disadvantage expression)</source>
         <translation>Vuorokauden tunti (haittakerroinlausekkeelle)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="211"/>
+        <location filename="../algorithms/costsurface.py" line="220"/>
         <source>Clearance polygons (gates, underpasses)</source>
         <translation>Läpikulkurajoitusten polygonit (portit, alikulut)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="213"/>
+        <location filename="../algorithms/costsurface.py" line="222"/>
         <source>Maximum passable width field [m]</source>
         <translation>Suurimman sallitun leveyden kenttä [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="216"/>
+        <location filename="../algorithms/costsurface.py" line="225"/>
         <source>Maximum passable height field [m]</source>
         <translation>Suurimman sallitun korkeuden kenttä [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="220"/>
+        <location filename="../algorithms/costsurface.py" line="229"/>
         <source>Rows per processing block (empty: automatic)</source>
         <translation>Rivejä käsittelylohkossa (tyhjä: automaattinen)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="222"/>
+        <location filename="../algorithms/costsurface.py" line="231"/>
         <source>Horizontal resistance F_b [kN]</source>
         <translation>Vaakasuora kulkuvastus F_b [kN]</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="223"/>
+        <location filename="../algorithms/costsurface.py" line="232"/>
         <source>Friction F_b / F_min</source>
         <translation>Kitka F_b / F_min</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="224"/>
+        <location filename="../algorithms/costsurface.py" line="233"/>
         <source>No-go reason codes</source>
         <translation>Ajokelvottomuuden syykoodit</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="234"/>
+        <location filename="../algorithms/costsurface.py" line="243"/>
         <location filename="../algorithms/soil_params.py" line="66"/>
         <source>Give exactly one soil input: SOIL (raster) or SOIL_VECTOR (polygons).</source>
         <translation>Anna täsmälleen yksi maalajisyöte: SOIL (rasteri) tai SOIL_VECTOR (polygonit).</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="236"/>
+        <location filename="../algorithms/costsurface.py" line="245"/>
         <location filename="../algorithms/soil_params.py" line="68"/>
         <source>SOIL_FIELD: choose the numeric soil code field of SOIL_VECTOR.</source>
         <translation>SOIL_FIELD: valitse SOIL_VECTOR-tason numeerinen maalajikoodin kenttä.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="241"/>
+        <location filename="../algorithms/costsurface.py" line="250"/>
         <source>{0}: {1} must be between {2} and {3} {4}, got {5}.</source>
         <translation>{0}: arvon {1} on oltava välillä {2} … {3} {4}, annettu {5}.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="246"/>
+        <location filename="../algorithms/costsurface.py" line="255"/>
         <source>CLEARANCE: choose CLEARANCE_WIDTH_FIELD and/or CLEARANCE_HEIGHT_FIELD.</source>
         <translation>CLEARANCE: valitse CLEARANCE_WIDTH_FIELD ja/tai CLEARANCE_HEIGHT_FIELD.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="260"/>
+        <location filename="../algorithms/costsurface.py" line="269"/>
         <location filename="../algorithms/soil_params.py" line="82"/>
         <source>SOIL_TABLE: {0}</source>
         <translation>SOIL_TABLE: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="271"/>
+        <location filename="../algorithms/costsurface.py" line="280"/>
         <location filename="../algorithms/optimalroute.py" line="162"/>
         <location filename="../algorithms/soil_params.py" line="89"/>
         <location filename="../algorithms/standstoroad.py" line="282"/>
@@ -316,7 +321,7 @@
         <translation>{0}: rasteritasoa ei voitu lukea.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="273"/>
+        <location filename="../algorithms/costsurface.py" line="282"/>
         <location filename="../algorithms/optimalroute.py" line="164"/>
         <location filename="../algorithms/soil_params.py" line="91"/>
         <location filename="../algorithms/standstoroad.py" line="284"/>
@@ -324,26 +329,26 @@
         <translation>{0}: vain tiedostorasterit (GDAL) ovat tuettuja, ei '{1}'.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="283"/>
+        <location filename="../algorithms/costsurface.py" line="292"/>
         <source>Reprojecting the geographic DEM to UTM (bilinear)…</source>
         <translation>Projisoidaan maantieteellinen korkeusmalli UTM-tasoon (bilineaarinen)…</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="290"/>
+        <location filename="../algorithms/costsurface.py" line="299"/>
         <location filename="../algorithms/optimalroute.py" line="221"/>
         <location filename="../algorithms/standstoroad.py" line="311"/>
         <source>DEM: {0}</source>
         <translation>Korkeusmalli: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="291"/>
+        <location filename="../algorithms/costsurface.py" line="300"/>
         <location filename="../algorithms/frostdepth.py" line="294"/>
         <source>Grid: {0} × {1} cells of {2:g} × {3:g} m.</source>
         <translation>Hila: {0} × {1} solua, solukoko {2:g} × {3:g} m.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="330"/>
-        <location filename="../algorithms/costsurface.py" line="358"/>
+        <location filename="../algorithms/costsurface.py" line="339"/>
+        <location filename="../algorithms/costsurface.py" line="367"/>
         <location filename="../algorithms/frostdepth.py" line="376"/>
         <location filename="../algorithms/optimalroute.py" line="253"/>
         <location filename="../algorithms/optimalroute.py" line="310"/>
@@ -352,99 +357,99 @@
         <translation>Keskeytetty: tuloksia ei kirjoitettu.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="361"/>
+        <location filename="../algorithms/costsurface.py" line="370"/>
         <source>Soil code(s) not in the soil table {0}: {1}. Add them to a copy of soils.csv and give it as SOIL_TABLE.</source>
         <translation>Maalajikoodeja puuttuu maalajitaulukosta {0}: {1}. Lisää ne soils.csv-tiedoston kopioon ja anna se SOIL_TABLE-syötteenä.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="370"/>
+        <location filename="../algorithms/costsurface.py" line="379"/>
         <source>Reason {0} ({1}): {2} cells ({3:.1f} %)</source>
         <translation>Syy {0} ({1}): {2} solua ({3:.1f} %)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="373"/>
+        <location filename="../algorithms/costsurface.py" line="382"/>
         <source>F_min (paved road, 0.015·W) = {0:.2f} kN</source>
         <translation>F_min (päällystetty tie, 0,015·W) = {0:.2f} kN</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="375"/>
+        <location filename="../algorithms/costsurface.py" line="384"/>
         <source>Resistance F_b (kN)</source>
         <translation>Kulkuvastus F_b (kN)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="377"/>
+        <location filename="../algorithms/costsurface.py" line="386"/>
         <source>Friction F_b/F_min</source>
         <translation>Kitka F_b/F_min</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="379"/>
+        <location filename="../algorithms/costsurface.py" line="388"/>
         <source>No-go reasons</source>
         <translation>Ajokelvottomuuden syyt</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="403"/>
+        <location filename="../algorithms/costsurface.py" line="412"/>
         <source>{0}: {1} must be between {2} and {3} {4}; the raster has values from {5:g} to {6:g} (set those cells to nodata or fix them).</source>
         <translation>{0}: arvon {1} on oltava välillä {2} … {3} {4}; rasterin arvot ovat välillä {5:g} … {6:g} (aseta virheelliset solut nodata-arvoon tai korjaa ne).</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="409"/>
+        <location filename="../algorithms/costsurface.py" line="418"/>
         <source>{0}: the vector layer could not be read.</source>
         <translation>{0}: vektoritasoa ei voitu lukea.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="411"/>
+        <location filename="../algorithms/costsurface.py" line="420"/>
         <source>{0}: the vector layer has no features.</source>
         <translation>{0}: vektoritasolla ei ole kohteita.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="422"/>
+        <location filename="../algorithms/costsurface.py" line="431"/>
         <source>{0}: the vector layer has no valid CRS.</source>
         <translation>{0}: vektoritasolla ei ole kelvollista koordinaattijärjestelmää.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="434"/>
+        <location filename="../algorithms/costsurface.py" line="443"/>
         <source>{0}: no polygon with a usable value.</source>
         <translation>{0}: yhdelläkään polygonilla ei ole käyttökelpoista arvoa.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="460"/>
+        <location filename="../algorithms/costsurface.py" line="469"/>
         <location filename="../algorithms/soil_params.py" line="160"/>
         <source>SOIL_FIELD: SOIL_VECTOR has no field '{0}'.</source>
         <translation>SOIL_FIELD: SOIL_VECTOR-tasolla ei ole kenttää '{0}'.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="474"/>
+        <location filename="../algorithms/costsurface.py" line="483"/>
         <location filename="../algorithms/soil_params.py" line="174"/>
         <source>SOIL_FIELD: non-numeric soil codes: {0}</source>
         <translation>SOIL_FIELD: ei-numeerisia maalajikoodeja: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="484"/>
+        <location filename="../algorithms/costsurface.py" line="493"/>
         <source>DISADVANTAGE without a coefficient: every polygon is forbidden.</source>
         <translation>DISADVANTAGE ilman haittakerrointa: jokainen polygoni on kielletty alue.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="489"/>
+        <location filename="../algorithms/costsurface.py" line="498"/>
         <source>DISADVANTAGE_FIELD: {0}</source>
         <translation>DISADVANTAGE_FIELD: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="531"/>
+        <location filename="../algorithms/costsurface.py" line="540"/>
         <source>DISADVANTAGE_FIELD: the coefficient of disadvantage must be a number 0 … ∞ (empty = forbidden): {0}</source>
         <translation>DISADVANTAGE_FIELD: haittakertoimen on oltava luku 0 … ∞ (tyhjä = kielletty): {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="542"/>
+        <location filename="../algorithms/costsurface.py" line="551"/>
         <source>{0}: CLEARANCE has no field '{1}'.</source>
         <translation>{0}: CLEARANCE-tasolla ei ole kenttää '{1}'.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="567"/>
+        <location filename="../algorithms/costsurface.py" line="576"/>
         <source>CLEARANCE: non-numeric width/height: {0}</source>
         <translation>CLEARANCE: ei-numeerinen leveys/korkeus: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="569"/>
+        <location filename="../algorithms/costsurface.py" line="578"/>
         <source>CLEARANCE: the machine ({0:g} m wide, {1:g} m high) fits every passage.</source>
         <translation>CLEARANCE: kone ({0:g} m leveä, {1:g} m korkea) mahtuu jokaisesta läpikulusta.</translation>
     </message>
