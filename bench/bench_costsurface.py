@@ -27,7 +27,7 @@ import time
 import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DEM = "/work/shared/data/srtm_bigtujunga30m_utm11.tif"
+DEM = os.environ.get("TM_BENCH_DEM", os.path.join(ROOT, "..", "shared", "data", "srtm_bigtujunga30m_utm11.tif"))
 
 
 def make_inputs(folder: str, factor: int) -> dict:
