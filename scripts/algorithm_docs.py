@@ -138,6 +138,9 @@ headless: `qgis_process run terrainmobility:<id> -- NAME=value …`.
 Finnish system locale) every name, label, help text and message is in Finnish
 (ajokelpoisuus, kantavuus, routa, kuormatraktori …).  `TERRAIN_MOBILITY_LOCALE=fi` forces it.
 
+<img src="img/dialog_costsurface_fi.png" width="550" alt="Kustannuspinta-dialogi suomeksi">
+<img src="img/dialog_optimalroute_fi.png" width="550" alt="Optimaalinen maastoreitti -dialogi suomeksi">
+
 | Group | Algorithms |
 |---|---|
 {groups}

@@ -169,8 +169,10 @@ def main(argv=None) -> int:
     plugin = TerrainMobilityPlugin(None)
     plugin.initProcessing()
     provider = QgsApplication.processingRegistry().providerById("terrainmobility")
-    wanted = [a for a in args.algs.split(",") if a]
-    algs = [a for a in provider.algorithms() if not wanted or a.name() in wanted]
+    from terrain_mobility.algorithms import ALGORITHMS
+
+    wanted = [a for a in args.algs.split(",") if a] or [cls.ALG_ID for cls in ALGORITHMS]
+    algs = [a for a in provider.algorithms() if a.name() in wanted]  # the shipped models are not ours to shoot
     suffix = "" if args.locale.startswith("en") else f"_{args.locale[:2]}"
     args.out.mkdir(parents=True, exist_ok=True)
 

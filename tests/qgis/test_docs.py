@@ -55,8 +55,9 @@ def test_reason_legend_lists_every_code():
 
 def test_pictures_exist_and_are_small():
     text = GUIDE.read_text(encoding="utf-8")
-    pictures = re.findall(r"\]\((img/[^)]+\.png)\)", text)
-    assert "img/dialog_costsurface.png" in pictures
+    pictures = re.findall(r"(?:\]\(|src=\")(img/[^)\"]+\.png)", text)
+    for needed in ("dialog_costsurface", "dialog_optimalroute", "dialog_costsurface_fi"):
+        assert f"img/{needed}.png" in pictures, needed
     for rel in pictures:
         path = GUIDE.parent / rel
         assert path.exists(), rel
