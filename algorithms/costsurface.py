@@ -311,11 +311,17 @@ class CostSurfaceAlgorithm(TerrainMobilityAlgorithm):
                 inputs["soil"] = self._rasterize_soil(parameters, context, grid, workdir)
             feedback.setProgress(3)
             constants = {}
+            ranges, range_sources = {}, {}
             for name, const, raster, label, unit, lo, hi, default in CONDITIONS:
                 if self.is_set(parameters, raster):
                     src = self._raster_source(parameters, raster, context)
-                    self._check_range(src, raster, tr(label), unit, lo, hi)
                     inputs[name] = rio.align_raster(src, grid, "bilinear", workdir=workdir)
+                    if inputs[name] == str(src) and lo <= 0.0 <= hi:
+                        # already on the grid: its cells are the blocks' cells, checked there (no extra pass)
+                        ranges[name] = (lo, hi)
+                        range_sources[name] = (src, raster, tr(label), unit, lo, hi)
+                    else:
+                        self._check_range(src, raster, tr(label), unit, lo, hi)
                 elif self.is_set(parameters, const):
                     constants[name] = self.parameterAsDouble(parameters, const, context)
                 else:
@@ -359,12 +365,16 @@ class CostSurfaceAlgorithm(TerrainMobilityAlgorithm):
                                    self.parameterAsBoolean(parameters, CHAINS, context),
                                    {n: self.parameterAsDouble(parameters, n, context)
                                     for n in (ICE_BLUE_CM, ICE_SNOW_CM, THAW_DAYS, AIR_TEMP_C)},
-                                   set(outputs), stats)
+                                   set(outputs), stats, ranges)
         try:
             written = rio.process_blocks(inputs, outputs, func, grid, block_rows=block_rows, feedback=feedback,
                                          progress_range=(8.0, 100.0))
         except rio.ProcessingCanceled:
             self.fail(tr("Canceled: no output written."))
+        except _OutOfRange as exc:
+            src, raster, label, unit, lo, hi = range_sources[exc.args[0]]
+            self._check_range(src, raster, label, unit, lo, hi)  # fails with the raster's min/max
+            self.fail(tr("{0}: {1} must be between {2} and {3} {4}.").format(raster, label, lo, hi, unit))
         except _UnknownSoilCodes:
             unknown = scan_unknown_codes(inputs, grid, soils, block_rows)
             self.fail(tr("Soil code(s) not in the soil table {0}: {1}. Add them to a copy of soils.csv "
@@ -584,15 +594,52 @@ class CostSurfaceAlgorithm(TerrainMobilityAlgorithm):
 # ----------------------------------------------------------------------------- blocks
 
 
-def make_block_function(machine, soils, constants, high_density, chains, ice, wanted, stats):
+CHUNK_CELLS = 1 << 16
+"""Cells per row chunk of the block function: the per-cell glue and the model run on chunks that
+stay cache-resident, and no block-sized float64 temporaries exist (only speed and memory depend on it;
+every cell is independent)."""
+
+
+class _OutOfRange(Exception):
+    """A condition raster checked in the blocks has a value outside its range (name of the input)."""
+
+
+def make_block_function(machine, soils, constants, high_density, chains, ice, wanted, stats, ranges=None):
     """The per-block function of :func:`raster_io.process_blocks` (pure numpy, no QGIS).
 
     ``constants``: condition name → value for conditions without a raster; ``ice``: ICE_* /
     THAW_DAYS / AIR_TEMP_C values; ``wanted``: output names to produce; ``stats`` collects
-    reason-code counts and value ranges for the styling.
+    reason-code counts and value ranges for the styling.  ``ranges``: condition name →
+    (lo, hi) of condition rasters whose values are checked here, block by block (raises
+    :class:`_OutOfRange` with the name; the caller reports the raster's min/max).
+
+    The block is evaluated in row chunks of about :data:`CHUNK_CELLS` cells written into
+    the block's float32/uint16 outputs; the values are those of one whole-block evaluation.
     """
+    ranges = dict(ranges or {})
+    diag_float = [n for n in (OUTPUT_ROLLING_COEFF, OUTPUT_SINKAGE, OUTPUT_SAFE_LOAD, OUTPUT_DISADVANTAGE)
+                  if n in wanted]
 
     def func(arrays, masks, win):
+        shape = masks["dem"].shape
+        out = {
+            OUTPUT_RESISTANCE: np.empty(shape, np.float32),
+            OUTPUT_FRICTION: np.empty(shape, np.float32),
+            OUTPUT_REASON: np.empty(shape, np.uint16),
+        }
+        for name in diag_float:
+            out[name] = np.empty((DIAGNOSTICS[name][3],) + shape, np.float32)
+        if OUTPUT_CHAINS in wanted:
+            out[OUTPUT_CHAINS] = np.empty(shape, np.uint8)
+        step = max(1, CHUNK_CELLS // max(1, shape[1]))
+        for r0 in range(0, shape[0], step):
+            sl = slice(r0, min(r0 + step, shape[0]))
+            _chunk({k: v[sl] for k, v in arrays.items()}, {k: v[sl] for k, v in masks.items()},
+                   {k: v[sl] if v.ndim == 2 else v[:, sl] for k, v in out.items()})
+        stats["codes"] += np.bincount(out[OUTPUT_REASON].ravel(), minlength=1 << 16)
+        return out
+
+    def _chunk(arrays, masks, out):
         shape = masks["dem"].shape
         nodata = masks["dem"].copy()
         water = arrays["water"].astype(bool) if "water" in arrays else np.zeros(shape, bool)
@@ -604,6 +651,10 @@ def make_block_function(machine, soils, constants, high_density, chains, ice, wa
             if name in arrays:
                 nodata |= masks[name]
                 cond[name] = np.where(masks[name], 0.0, arrays[name])
+                if name in ranges:  # masked cells are 0, inside every range of CONDITIONS
+                    lo, hi = ranges[name]
+                    if cond[name].size and (cond[name].min() < lo - 1e-9 or cond[name].max() > hi + 1e-9):
+                        raise _OutOfRange(name)
                 if name != "moisture_pct":
                     cond[name] = np.maximum(cond[name], 0.0)  # bilinear round-off below 0
             else:
@@ -613,10 +664,7 @@ def make_block_function(machine, soils, constants, high_density, chains, ice, wa
             dis = np.where(d >= FORBIDDEN_COEFF, np.inf, d)
         else:
             dis = 1.0
-        need_soil = ~nodata & ~water
         codes = np.where(soil_missing, soils.codes[0], soil)
-        if soils.unknown_codes(codes[need_soil]):
-            raise _UnknownSoilCodes()
         c = CellConditions(
             soil_code=codes, moisture_pct=cond["moisture_pct"], snow_depth_m=cond["snow_depth_m"],
             snow_high_density=high_density, chains=chains, frost_depth_m=cond["frost_depth_m"], water=water,
@@ -624,34 +672,37 @@ def make_block_function(machine, soils, constants, high_density, chains, ice, wa
             air_temp_c=ice[AIR_TEMP_C], obstacle_m_per_m=cond["obstacle_m_per_m"],
             obstacle_height_m=cond["obstacle_height_m"], disadvantage=dis, nodata=nodata,
         )
-        r = horizontal_resistance(machine, c, soils)
-        reason = r.reason.astype(np.uint16)
+        try:
+            r = horizontal_resistance(machine, c, soils)
+        except ValueError:
+            # unknown (or non-integer) codes on soil cells: the caller lists them for the whole raster
+            if soils.unknown_codes(codes[~nodata & ~water]):
+                raise _UnknownSoilCodes() from None
+            raise
+        reason = out[OUTPUT_REASON]
+        reason[...] = r.reason
         if "clearance" in arrays:
             reason |= np.where(arrays["clearance"] > 0, reasons.CLEARANCE, 0).astype(np.uint16)
         go = reason == 0
-        out = {
+        values = {
             OUTPUT_RESISTANCE: np.where(go & np.isfinite(r.resistance_kn), r.resistance_kn, np.nan),
             OUTPUT_FRICTION: np.where(go & np.isfinite(r.friction), r.friction, np.nan),
-            OUTPUT_REASON: reason,
         }
-        if OUTPUT_ROLLING_COEFF in wanted:
-            out[OUTPUT_ROLLING_COEFF] = np.stack([r.rolling_coeff_front, r.rolling_coeff_rear])
-        if OUTPUT_SINKAGE in wanted:
-            out[OUTPUT_SINKAGE] = np.stack([r.sinkage_front_m, r.sinkage_rear_m])
-        if OUTPUT_SAFE_LOAD in wanted:
+        if OUTPUT_ROLLING_COEFF in out:
+            values[OUTPUT_ROLLING_COEFF] = np.stack([r.rolling_coeff_front, r.rolling_coeff_rear])
+        if OUTPUT_SINKAGE in out:
+            values[OUTPUT_SINKAGE] = np.stack([r.sinkage_front_m, r.sinkage_rear_m])
+        if OUTPUT_SAFE_LOAD in out:
             s = np.stack([r.safe_load_front_kn, r.safe_load_rear_kn])
-            out[OUTPUT_SAFE_LOAD] = np.where(np.isfinite(s), s, np.nan)  # water: not limited by soil
-        if OUTPUT_CHAINS in wanted:
-            out[OUTPUT_CHAINS] = np.where(nodata, CHAINS_NODATA, r.chains_needed).astype(np.uint8)
-        if OUTPUT_DISADVANTAGE in wanted:
-            d = np.broadcast_to(r.disadvantage, shape)
-            out[OUTPUT_DISADVANTAGE] = np.where(np.isfinite(d) & ~nodata, d, np.nan)
-        stats["codes"] += np.bincount(reason.ravel(), minlength=1 << 16)
-        for name in (OUTPUT_RESISTANCE, OUTPUT_FRICTION, OUTPUT_DISADVANTAGE, OUTPUT_ROLLING_COEFF,
-                     OUTPUT_SINKAGE, OUTPUT_SAFE_LOAD):
-            if name in out:
-                _update_range(stats, name, out[name])
-        return out
+            values[OUTPUT_SAFE_LOAD] = np.where(np.isfinite(s), s, np.nan)  # water: not limited by soil
+        if OUTPUT_CHAINS in out:
+            out[OUTPUT_CHAINS][...] = np.where(nodata, CHAINS_NODATA, r.chains_needed)
+        if OUTPUT_DISADVANTAGE in out:
+            dd = np.broadcast_to(r.disadvantage, shape)
+            values[OUTPUT_DISADVANTAGE] = np.where(np.isfinite(dd) & ~nodata, dd, np.nan)[np.newaxis]
+        for name, v in values.items():
+            _update_range(stats, name, v)
+            out[name][...] = v  # float64 → float32 as the writer's astype did
 
     return func
 

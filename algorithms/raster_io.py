@@ -42,6 +42,7 @@ import os
 import tempfile
 import uuid
 from collections.abc import Callable, Mapping
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -63,6 +64,7 @@ __all__ = [
     "read_window",
     "reproject_dem",
     "temp_path",
+    "tile_aligned_block_rows",
 ]
 
 RESAMPLING = {"nearest": "near", "near": "near", "bilinear": "bilinear", "cubic": "cubic",
@@ -485,6 +487,52 @@ def default_block_rows(xsize: int, target_cells: int = DEFAULT_BLOCK_CELLS) -> i
     return rows - rows % 256 if rows >= 256 else rows
 
 
+MAX_BLOCK_CELLS = 1 << 21
+"""Upper bound of the cells of one automatic block of :func:`process_blocks` (memory bound)."""
+
+OUTPUT_TILE = 256
+"""Tile width and (usual) height of the outputs of :func:`process_blocks`."""
+
+
+def tile_aligned_block_rows(xsize: int, input_tile_rows: int = 1, target_cells: int = DEFAULT_BLOCK_CELLS,
+                            max_cells: int = MAX_BLOCK_CELLS) -> tuple[int, int]:
+    """Automatic ``(block_rows, output_tile_rows)`` of :func:`process_blocks`.
+
+    A block that ends inside a tile row of a tiled (compressed) raster makes GDAL
+    decompress the input tiles again for the next block, and write, re-read and
+    re-compress the partial output tiles: blocks are therefore whole tile rows.
+    ``block_rows`` is a multiple of ``lcm(256, input_tile_rows)`` with about
+    ``target_cells`` cells (at least one tile row) as long as one tile row has at
+    most ``max_cells`` cells; for wider grids it is a multiple of 16 with at most
+    ``max_cells`` cells (at least 16 rows) and the outputs get tiles of that height
+    (the largest power of two ≤ 256 dividing it).  ``input_tile_rows`` is the
+    tile height of the inputs (1 for strips: any row count suits them).
+    """
+    xsize = max(1, int(xsize))
+    unit = math.lcm(OUTPUT_TILE, max(1, int(input_tile_rows)))
+    if unit * xsize <= max_cells:
+        rows = unit * max(1, int(target_cells) // (unit * xsize))
+        return rows, OUTPUT_TILE
+    rows = max(16, (int(max_cells) // xsize) // 16 * 16)
+    rows = min(rows, OUTPUT_TILE)
+    tile = OUTPUT_TILE
+    while rows % tile:
+        tile //= 2
+    return rows, tile
+
+
+def _input_tile_rows(datasets) -> int:
+    """The lcm of the block heights (powers of two ≤ 1024) of the inputs' first bands, else 1."""
+    unit = 1
+    for ds in datasets:
+        if ds.RasterCount < 1:
+            continue
+        _, by = ds.GetRasterBand(1).GetBlockSize()
+        if 1 < by <= 1024 and by & (by - 1) == 0:
+            unit = math.lcm(unit, by)
+    return unit
+
+
 def _gdal_type(dtype) -> int:
     from osgeo import gdal_array
 
@@ -506,7 +554,7 @@ BlockFunc = Callable[[dict[str, np.ndarray], dict[str, np.ndarray], Window], Map
 def process_blocks(inputs: Mapping[str, str], outputs: Mapping[str, OutputSpec | tuple],
                    func: BlockFunc, grid: GridSpec, block_rows: int | None = None, halo: int = 0,
                    feedback=None, creation_options=DEFAULT_CREATION_OPTIONS,
-                   progress_range: tuple[float, float] = (0.0, 100.0)) -> dict[str, str]:
+                   progress_range: tuple[float, float] = (0.0, 100.0), prefetch: bool = True) -> dict[str, str]:
     """Run ``func`` block by block over aligned rasters and write its outputs atomically.
 
     ``inputs``: name → path of a raster already on ``grid`` (see :func:`align_raster`).
@@ -518,15 +566,21 @@ def process_blocks(inputs: Mapping[str, str], outputs: Mapping[str, OutputSpec |
     missing from the returned dict are an error.
     In float outputs NaN is written as the output's nodata.
 
-    Memory: one block of every input and output plus ``func``'s temporaries; GDAL
-    block caches are flushed after each block.  Returns name → final path.
+    ``arrays`` are views of reusable read buffers: ``func`` may modify them in place
+    but must not keep them after it returned (copy what it keeps).  Without
+    ``block_rows`` the blocks are whole tile rows (:func:`tile_aligned_block_rows`), so
+    every compressed tile is read and written once.  With ``prefetch`` one I/O thread
+    reads the next block and writes (compresses) the previous one while ``func``
+    computes (GDAL releases the GIL); the results are the same either way.
+
+    Memory: two blocks of every input, one of every output plus ``func``'s temporaries;
+    GDAL block caches are flushed after each block.  Returns name → final path.
     Raises :class:`ProcessingCanceled` when ``feedback.isCanceled()``; on cancel or any
     exception the partial files are deleted and no output file is created.
     """
     if halo < 0:
         raise ValueError("halo must be ≥ 0")
-    rows = int(block_rows) if block_rows else default_block_rows(grid.xsize)
-    if rows < 1:
+    if block_rows is not None and int(block_rows) < 1:
         raise ValueError("block_rows must be ≥ 1")
     p0, p1 = progress_range
     specs = {name: spec if isinstance(spec, OutputSpec) else OutputSpec(*spec) for name, spec in outputs.items()}
@@ -534,6 +588,7 @@ def process_blocks(inputs: Mapping[str, str], outputs: Mapping[str, OutputSpec |
     out_ds: dict[str, gdal.Dataset] = {}
     temps: dict[str, str] = {}
     ok = False
+    io = _IOThread(prefetch)
     with _gdal_exceptions():
         try:
             for name, path in inputs.items():
@@ -544,12 +599,16 @@ def process_blocks(inputs: Mapping[str, str], outputs: Mapping[str, OutputSpec |
                         f"{grid.xsize}×{grid.ysize}: align it first (align_raster)"
                     )
                 in_ds[name] = ds
+            if block_rows:
+                rows, tile_rows = int(block_rows), OUTPUT_TILE
+            else:
+                rows, tile_rows = tile_aligned_block_rows(grid.xsize, _input_tile_rows(in_ds.values()))
             drv = gdal.GetDriverByName("GTiff")
+            options = _with_tile_rows(creation_options, tile_rows)
             for name, spec in specs.items():
                 tmp = _hidden_temp(spec.path)
                 temps[name] = tmp
-                ds = drv.Create(tmp, grid.xsize, grid.ysize, spec.bands, _gdal_type(spec.dtype),
-                                list(creation_options))
+                ds = drv.Create(tmp, grid.xsize, grid.ysize, spec.bands, _gdal_type(spec.dtype), options)
                 ds.SetGeoTransform(grid.geotransform)
                 ds.SetProjection(grid.wkt)
                 for i in range(spec.bands):
@@ -561,44 +620,34 @@ def process_blocks(inputs: Mapping[str, str], outputs: Mapping[str, OutputSpec |
                 band = None
                 out_ds[name] = ds
             count = (grid.ysize + rows - 1) // rows
+            windows = []
             for index, row_off in enumerate(range(0, grid.ysize, rows)):
-                if feedback is not None and feedback.isCanceled():
-                    raise ProcessingCanceled("canceled by the user")
                 n = min(rows, grid.ysize - row_off)
                 top = min(halo, row_off)
                 bottom = min(halo, grid.ysize - row_off - n)
-                win = Window(row_off, n, top, bottom, grid.xsize, index, count)
-                arrays: dict[str, np.ndarray] = {}
-                masks: dict[str, np.ndarray] = {}
-                for name, ds in in_ds.items():
-                    arrays[name], masks[name] = read_window(ds, win.read_off, win.read_rows)
+                windows.append(Window(row_off, n, top, bottom, grid.xsize, index, count))
+            reader = _BlockReader(in_ds, min(grid.ysize, rows + 2 * halo), grid.xsize, 2 if prefetch else 1)
+            writer = _BlockWriter(out_ds, specs)
+            pending = io.submit(reader.read, windows[0]) if windows else None
+            for win in windows:
+                if feedback is not None and feedback.isCanceled():
+                    raise ProcessingCanceled("canceled by the user")
+                arrays, masks = pending.result()
+                if win.index + 1 < count:
+                    # the next block goes into the other buffer set; the writes queued before it
+                    # (which may hold views of that set) finish first: one I/O thread, in order
+                    pending = io.submit(reader.read, windows[win.index + 1])
                 result = func(arrays, masks, win)
-                for name, spec in specs.items():
-                    if name not in result:
-                        raise KeyError(f"block function returned no output {name!r}")
-                    arr = np.asarray(result[name])
-                    if arr.ndim == 2:
-                        arr = arr[np.newaxis]
-                    if arr.shape == (spec.bands, win.read_rows, grid.xsize):
-                        arr = arr[:, win.core]
-                    if arr.shape != (spec.bands, n, grid.xsize):
-                        raise ValueError(f"output {name!r} has shape {arr.shape}, expected "
-                                         f"{(spec.bands, n, grid.xsize)}")
-                    if np.dtype(spec.dtype).kind == "f" and spec.nodata is not None:
-                        arr = np.where(np.isnan(arr), spec.nodata, arr)
-                    arr = arr.astype(spec.dtype, copy=False)
-                    for i in range(spec.bands):
-                        out_ds[name].GetRasterBand(i + 1).WriteArray(arr[i], 0, row_off)
-                for ds in out_ds.values():
-                    ds.FlushCache()
-                for ds in in_ds.values():
-                    ds.FlushCache()
+                io.check()
+                io.write(writer.write, writer.prepare(result, win))
                 if feedback is not None:
-                    feedback.setProgress(p0 + (p1 - p0) * (row_off + n) / grid.ysize)
+                    feedback.setProgress(p0 + (p1 - p0) * (win.row_off + win.n_rows) / grid.ysize)
+            io.wait()
             for name in list(out_ds):
                 out_ds[name] = None  # close: writes the last tiles and the TIFF directory
             ok = True
         finally:
+            io.shutdown()
             in_ds.clear()
             out_ds.clear()
             if not ok:
@@ -610,3 +659,130 @@ def process_blocks(inputs: Mapping[str, str], outputs: Mapping[str, OutputSpec |
         os.replace(temps[name], spec.path)
         final[name] = spec.path
     return final
+
+
+def _with_tile_rows(creation_options, tile_rows: int) -> list[str]:
+    """``creation_options`` with ``BLOCKYSIZE=tile_rows`` when that is not the usual 256."""
+    opts = list(creation_options)
+    if tile_rows != OUTPUT_TILE and any(o.upper() == "TILED=YES" for o in opts):
+        opts = [o for o in opts if not o.upper().startswith("BLOCKYSIZE=")] + [f"BLOCKYSIZE={tile_rows}"]
+    return opts
+
+
+class _Done:
+    """A finished job of :class:`_IOThread` without a thread (``prefetch=False``)."""
+
+    def __init__(self, value):
+        self._value = value
+
+    def result(self):
+        return self._value
+
+
+class _IOThread:
+    """Runs the reads and writes of :func:`process_blocks` in order on one thread (or inline).
+
+    Only this thread touches the GDAL datasets while blocks are processed, so no
+    dataset is ever used by two threads at once."""
+
+    def __init__(self, threaded: bool):
+        self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="raster_io") if threaded else None
+        self._writes = []
+
+    def submit(self, fn, *args):
+        if self._pool is None:
+            return _Done(fn(*args))
+        return self._pool.submit(_with_exceptions, fn, *args)
+
+    def write(self, fn, *args) -> None:
+        """Queue a write; its error is raised by a later :meth:`check` or :meth:`wait`."""
+        self._writes.append(self.submit(fn, *args))
+
+    def check(self):
+        """Raise the error of a finished write, if any."""
+        done = [f for f in self._writes if not isinstance(f, _Done) and f.done()]
+        self._writes = [f for f in self._writes if not isinstance(f, _Done) and not f.done()]
+        for fut in done:
+            fut.result()
+
+    def wait(self):
+        if self._pool is not None:
+            self._pool.submit(lambda: None).result()
+            self.check()
+
+    def shutdown(self):
+        if self._pool is not None:
+            self._pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _with_exceptions(fn, *args):
+    with _gdal_exceptions():
+        return fn(*args)
+
+
+class _BlockReader:
+    """Reads the windows of :func:`process_blocks` into ``nbuf`` reusable buffer sets."""
+
+    def __init__(self, datasets: Mapping[str, gdal.Dataset], rows: int, xsize: int, nbuf: int):
+        from osgeo import gdal_array
+
+        self.datasets = datasets
+        self.bands = {name: ds.GetRasterBand(1) for name, ds in datasets.items()}
+        self.buffers = [
+            {name: np.empty((rows, xsize), gdal_array.GDALTypeCodeToNumericTypeCode(b.DataType))
+             for name, b in self.bands.items()}
+            for _ in range(nbuf)
+        ]
+        self.xsize = xsize
+
+    def read(self, win: Window):
+        buffers = self.buffers[win.index % len(self.buffers)]
+        arrays, masks = {}, {}
+        for name, band in self.bands.items():
+            arr = buffers[name][:win.read_rows]
+            got = band.ReadAsArray(0, win.read_off, self.xsize, win.read_rows, buf_obj=arr)
+            if got is None:
+                raise RasterIOError(f"cannot read rows {win.read_off}..{win.read_off + win.read_rows} of "
+                                    f"{self.datasets[name].GetDescription()}")
+            arrays[name] = arr
+            masks[name] = _band_mask(band, arr, 0, win.read_off, self.xsize, win.read_rows)
+        for ds in self.datasets.values():
+            ds.FlushCache()
+        return arrays, masks
+
+
+class _BlockWriter:
+    """Checks the block function's results (caller's thread) and writes them (I/O thread)."""
+
+    def __init__(self, datasets: Mapping[str, gdal.Dataset], specs: Mapping[str, OutputSpec]):
+        self.datasets = datasets
+        self.specs = specs
+
+    def prepare(self, result, win: Window) -> tuple[dict[str, np.ndarray], int]:
+        arrays = {}
+        for name, spec in self.specs.items():
+            if name not in result:
+                raise KeyError(f"block function returned no output {name!r}")
+            arr = np.asarray(result[name])
+            if arr.ndim == 2:
+                arr = arr[np.newaxis]
+            if arr.shape == (spec.bands, win.read_rows, win.xsize):
+                arr = arr[:, win.core]
+            if arr.shape != (spec.bands, win.n_rows, win.xsize):
+                raise ValueError(f"output {name!r} has shape {arr.shape}, expected "
+                                 f"{(spec.bands, win.n_rows, win.xsize)}")
+            arrays[name] = arr
+        return arrays, win.row_off
+
+    def write(self, prepared) -> None:
+        arrays, row_off = prepared
+        for name, arr in arrays.items():
+            spec = self.specs[name]
+            if np.dtype(spec.dtype).kind == "f" and spec.nodata is not None:
+                arr = np.where(np.isnan(arr), spec.nodata, arr)
+            arr = arr.astype(spec.dtype, copy=False)
+            ds = self.datasets[name]
+            for i in range(spec.bands):
+                ds.GetRasterBand(i + 1).WriteArray(arr[i], 0, row_off)
+        for ds in self.datasets.values():
+            ds.FlushCache()
