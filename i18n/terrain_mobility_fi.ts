@@ -58,6 +58,7 @@
         <location filename="../algorithms/costsurface.py" line="104"/>
         <location filename="../algorithms/costsurface.py" line="104"/>
         <location filename="../algorithms/costsurface.py" line="104"/>
+        <location filename="../algorithms/costsurface.py" line="104"/>
         <source>Soil water content</source>
         <translation>Maan vesipitoisuus</translation>
     </message>
@@ -66,10 +67,12 @@
         <location filename="../algorithms/costsurface.py" line="105"/>
         <location filename="../algorithms/costsurface.py" line="105"/>
         <location filename="../algorithms/costsurface.py" line="105"/>
+        <location filename="../algorithms/costsurface.py" line="105"/>
         <source>Snow depth</source>
         <translation>Lumensyvyys</translation>
     </message>
     <message>
+        <location filename="../algorithms/costsurface.py" line="106"/>
         <location filename="../algorithms/costsurface.py" line="106"/>
         <location filename="../algorithms/costsurface.py" line="106"/>
         <location filename="../algorithms/costsurface.py" line="106"/>
@@ -83,10 +86,12 @@
         <location filename="../algorithms/costsurface.py" line="107"/>
         <location filename="../algorithms/costsurface.py" line="107"/>
         <location filename="../algorithms/costsurface.py" line="107"/>
+        <location filename="../algorithms/costsurface.py" line="107"/>
         <source>Obstacles (summed height per metre travelled)</source>
         <translation>Esteet (yhteenlaskettu korkeus ajettua metriä kohti)</translation>
     </message>
     <message>
+        <location filename="../algorithms/costsurface.py" line="109"/>
         <location filename="../algorithms/costsurface.py" line="109"/>
         <location filename="../algorithms/costsurface.py" line="109"/>
         <location filename="../algorithms/costsurface.py" line="109"/>
@@ -347,8 +352,8 @@
         <translation>Hila: {0} × {1} solua, solukoko {2:g} × {3:g} m.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="339"/>
-        <location filename="../algorithms/costsurface.py" line="367"/>
+        <location filename="../algorithms/costsurface.py" line="345"/>
+        <location filename="../algorithms/costsurface.py" line="373"/>
         <location filename="../algorithms/frostdepth.py" line="376"/>
         <location filename="../algorithms/optimalroute.py" line="253"/>
         <location filename="../algorithms/optimalroute.py" line="310"/>
@@ -357,99 +362,104 @@
         <translation>Keskeytetty: tuloksia ei kirjoitettu.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="370"/>
+        <location filename="../algorithms/costsurface.py" line="377"/>
+        <source>{0}: {1} must be between {2} and {3} {4}.</source>
+        <translation>{0}: arvon {1} on oltava välillä {2} … {3} {4}.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/costsurface.py" line="380"/>
         <source>Soil code(s) not in the soil table {0}: {1}. Add them to a copy of soils.csv and give it as SOIL_TABLE.</source>
         <translation>Maalajikoodeja puuttuu maalajitaulukosta {0}: {1}. Lisää ne soils.csv-tiedoston kopioon ja anna se SOIL_TABLE-syötteenä.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="379"/>
+        <location filename="../algorithms/costsurface.py" line="389"/>
         <source>Reason {0} ({1}): {2} cells ({3:.1f} %)</source>
         <translation>Syy {0} ({1}): {2} solua ({3:.1f} %)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="382"/>
+        <location filename="../algorithms/costsurface.py" line="392"/>
         <source>F_min (paved road, 0.015·W) = {0:.2f} kN</source>
         <translation>F_min (päällystetty tie, 0,015·W) = {0:.2f} kN</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="384"/>
+        <location filename="../algorithms/costsurface.py" line="394"/>
         <source>Resistance F_b (kN)</source>
         <translation>Kulkuvastus F_b (kN)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="386"/>
+        <location filename="../algorithms/costsurface.py" line="396"/>
         <source>Friction F_b/F_min</source>
         <translation>Kitka F_b/F_min</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="388"/>
+        <location filename="../algorithms/costsurface.py" line="398"/>
         <source>No-go reasons</source>
         <translation>Ajokelvottomuuden syyt</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="412"/>
+        <location filename="../algorithms/costsurface.py" line="422"/>
         <source>{0}: {1} must be between {2} and {3} {4}; the raster has values from {5:g} to {6:g} (set those cells to nodata or fix them).</source>
         <translation>{0}: arvon {1} on oltava välillä {2} … {3} {4}; rasterin arvot ovat välillä {5:g} … {6:g} (aseta virheelliset solut nodata-arvoon tai korjaa ne).</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="418"/>
+        <location filename="../algorithms/costsurface.py" line="428"/>
         <source>{0}: the vector layer could not be read.</source>
         <translation>{0}: vektoritasoa ei voitu lukea.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="420"/>
+        <location filename="../algorithms/costsurface.py" line="430"/>
         <source>{0}: the vector layer has no features.</source>
         <translation>{0}: vektoritasolla ei ole kohteita.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="431"/>
+        <location filename="../algorithms/costsurface.py" line="441"/>
         <source>{0}: the vector layer has no valid CRS.</source>
         <translation>{0}: vektoritasolla ei ole kelvollista koordinaattijärjestelmää.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="443"/>
+        <location filename="../algorithms/costsurface.py" line="453"/>
         <source>{0}: no polygon with a usable value.</source>
         <translation>{0}: yhdelläkään polygonilla ei ole käyttökelpoista arvoa.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="469"/>
+        <location filename="../algorithms/costsurface.py" line="479"/>
         <location filename="../algorithms/soil_params.py" line="160"/>
         <source>SOIL_FIELD: SOIL_VECTOR has no field '{0}'.</source>
         <translation>SOIL_FIELD: SOIL_VECTOR-tasolla ei ole kenttää '{0}'.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="483"/>
+        <location filename="../algorithms/costsurface.py" line="493"/>
         <location filename="../algorithms/soil_params.py" line="174"/>
         <source>SOIL_FIELD: non-numeric soil codes: {0}</source>
         <translation>SOIL_FIELD: ei-numeerisia maalajikoodeja: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="493"/>
+        <location filename="../algorithms/costsurface.py" line="503"/>
         <source>DISADVANTAGE without a coefficient: every polygon is forbidden.</source>
         <translation>DISADVANTAGE ilman haittakerrointa: jokainen polygoni on kielletty alue.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="498"/>
+        <location filename="../algorithms/costsurface.py" line="508"/>
         <source>DISADVANTAGE_FIELD: {0}</source>
         <translation>DISADVANTAGE_FIELD: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="540"/>
+        <location filename="../algorithms/costsurface.py" line="550"/>
         <source>DISADVANTAGE_FIELD: the coefficient of disadvantage must be a number 0 … ∞ (empty = forbidden): {0}</source>
         <translation>DISADVANTAGE_FIELD: haittakertoimen on oltava luku 0 … ∞ (tyhjä = kielletty): {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="551"/>
+        <location filename="../algorithms/costsurface.py" line="561"/>
         <source>{0}: CLEARANCE has no field '{1}'.</source>
         <translation>{0}: CLEARANCE-tasolla ei ole kenttää '{1}'.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="576"/>
+        <location filename="../algorithms/costsurface.py" line="586"/>
         <source>CLEARANCE: non-numeric width/height: {0}</source>
         <translation>CLEARANCE: ei-numeerinen leveys/korkeus: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="578"/>
+        <location filename="../algorithms/costsurface.py" line="588"/>
         <source>CLEARANCE: the machine ({0:g} m wide, {1:g} m high) fits every passage.</source>
         <translation>CLEARANCE: kone ({0:g} m leveä, {1:g} m korkea) mahtuu jokaisesta läpikulusta.</translation>
     </message>
