@@ -636,7 +636,6 @@ def make_block_function(machine, soils, constants, high_density, chains, ice, wa
             sl = slice(r0, min(r0 + step, shape[0]))
             _chunk({k: v[sl] for k, v in arrays.items()}, {k: v[sl] for k, v in masks.items()},
                    {k: v[sl] if v.ndim == 2 else v[:, sl] for k, v in out.items()})
-        stats["codes"] += np.bincount(out[OUTPUT_REASON].ravel(), minlength=1 << 16)
         return out
 
     def _chunk(arrays, masks, out):
@@ -683,6 +682,8 @@ def make_block_function(machine, soils, constants, high_density, chains, ice, wa
         reason[...] = r.reason
         if "clearance" in arrays:
             reason |= np.where(arrays["clearance"] > 0, reasons.CLEARANCE, 0).astype(np.uint16)
+        counts = np.bincount(reason.ravel())
+        stats["codes"][:counts.size] += counts
         go = reason == 0
         values = {
             OUTPUT_RESISTANCE: np.where(go & np.isfinite(r.resistance_kn), r.resistance_kn, np.nan),
@@ -708,11 +709,17 @@ def make_block_function(machine, soils, constants, high_density, chains, ice, wa
 
 
 def _update_range(stats, name, arr):
-    finite = arr[np.isfinite(arr)]
-    if finite.size:
+    """Widen ``stats[name]`` (lo, hi) by the finite values of ``arr`` (NaN and ±inf ignored)."""
+    if not arr.size:
+        return
+    lo, hi = float(np.fmin.reduce(arr, axis=None)), float(np.fmax.reduce(arr, axis=None))  # NaN ignored
+    if not (math.isfinite(lo) and math.isfinite(hi)):  # ±inf present, or all NaN
+        finite = arr[np.isfinite(arr)]
+        if not finite.size:
+            return
         lo, hi = float(finite.min()), float(finite.max())
-        old = stats.get(name)
-        stats[name] = (min(lo, old[0]), max(hi, old[1])) if old else (lo, hi)
+    old = stats.get(name)
+    stats[name] = (min(lo, old[0]), max(hi, old[1])) if old else (lo, hi)
 
 
 def scan_unknown_codes(inputs, grid, soils, block_rows=None):

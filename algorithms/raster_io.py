@@ -669,21 +669,23 @@ def _with_tile_rows(creation_options, tile_rows: int) -> list[str]:
     return opts
 
 
-class _Done:
-    """A finished job of :class:`_IOThread` without a thread (``prefetch=False``)."""
+class _Later:
+    """A job of :class:`_IOThread` without a thread (``prefetch=False``): runs when its result is asked."""
 
-    def __init__(self, value):
-        self._value = value
+    def __init__(self, fn, args):
+        self._fn, self._args = fn, args
 
     def result(self):
-        return self._value
+        return self._fn(*self._args)
 
 
 class _IOThread:
     """Runs the reads and writes of :func:`process_blocks` in order on one thread (or inline).
 
     Only this thread touches the GDAL datasets while blocks are processed, so no
-    dataset is ever used by two threads at once."""
+    dataset is ever used by two threads at once.  Without a thread a read runs when
+    its result is asked for (after the previous block was computed and written: one
+    buffer set suffices) and a write runs at once."""
 
     def __init__(self, threaded: bool):
         self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="raster_io") if threaded else None
@@ -691,17 +693,20 @@ class _IOThread:
 
     def submit(self, fn, *args):
         if self._pool is None:
-            return _Done(fn(*args))
+            return _Later(fn, args)
         return self._pool.submit(_with_exceptions, fn, *args)
 
     def write(self, fn, *args) -> None:
         """Queue a write; its error is raised by a later :meth:`check` or :meth:`wait`."""
-        self._writes.append(self.submit(fn, *args))
+        if self._pool is None:
+            fn(*args)
+        else:
+            self._writes.append(self._pool.submit(_with_exceptions, fn, *args))
 
     def check(self):
         """Raise the error of a finished write, if any."""
-        done = [f for f in self._writes if not isinstance(f, _Done) and f.done()]
-        self._writes = [f for f in self._writes if not isinstance(f, _Done) and not f.done()]
+        done = [f for f in self._writes if f.done()]
+        self._writes = [f for f in self._writes if not f.done()]
         for fut in done:
             fut.result()
 

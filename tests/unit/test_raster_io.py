@@ -316,3 +316,83 @@ def test_multiband_output_with_descriptions(tmp_path, dem):
     z = np.arange(120, dtype="float32").reshape(12, 10)
     assert np.array_equal(ds.GetRasterBand(1).ReadAsArray(), z)
     assert np.all(ds.GetRasterBand(2).ReadAsArray() == 2.0)
+
+
+def test_tile_aligned_block_rows():
+    # 256 · 4788 = 1.23 M cells ≤ 2**21: one tile row per block (2**19 // (256 · 4788) = 0 → at least one)
+    assert rio.tile_aligned_block_rows(4788) == (256, 256)
+    assert rio.tile_aligned_block_rows(1000) == (512, 256)  # 2**19 // 256 000 = 2 tile rows
+    # inputs tiled 512 high: blocks of whole input tile rows (lcm(256, 512) = 512)
+    assert rio.tile_aligned_block_rows(1000, input_tile_rows=512) == (512, 256)
+    # 256 · 9000 = 2.3 M > 2**21: 2**21 // 9000 = 233 → multiple of 16: 224 → outputs tiled 32 high (224 = 7 · 32)
+    assert rio.tile_aligned_block_rows(9000) == (224, 32)
+    assert rio.tile_aligned_block_rows(10_000_000) == (16, 16)  # at least 16 rows
+
+
+def _copy_block(arrays, masks, win):
+    return {"r": np.where(masks["dem"], np.nan, arrays["dem"] * 2.0), "m": masks["dem"].astype("uint8")}
+
+
+def test_prefetch_and_serial_identical_and_whole_tile_rows(tmp_path):
+    """The I/O thread changes nothing; automatic blocks of a wide grid are whole output tile rows."""
+    rng = np.random.default_rng(3)
+    z = rng.normal(100, 10, (300, 9000)).astype("float32")
+    z[rng.random(z.shape) < 0.01] = -9999.0
+    dem = make_raster(tmp_path / "wide.tif", z, nodata=-9999.0)
+    grid = rio.grid_from_raster(dem)
+    windows = []
+
+    def func(arrays, masks, win):
+        windows.append((win.row_off, win.n_rows))
+        return _copy_block(arrays, masks, win)
+
+    got = {}
+    for prefetch in (True, False):
+        outs = {"r": (str(tmp_path / f"r{prefetch}.tif"), "float32", -1.0),
+                "m": (str(tmp_path / f"m{prefetch}.tif"), "uint8", None)}
+        rio.process_blocks({"dem": dem}, outs, func, grid, prefetch=prefetch)
+        got[prefetch] = [rio.read_full(outs[k][0]) for k in ("r", "m")]
+        ds = gdal.Open(outs["r"][0])
+        assert ds.GetRasterBand(1).GetBlockSize() == [256, 32]  # 224-row blocks (see above) = 7 tile rows
+    assert windows[:2] == [(0, 224), (224, 76)] and len(windows) == 4
+    for a, b in zip(got[True], got[False]):
+        assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+    r, r_mask = got[True][0]
+    assert np.array_equal(r_mask, z == -9999.0)
+    assert np.array_equal(r[~r_mask], z[~r_mask] * 2.0)  # ×2 exact in float32
+
+
+def test_block_function_may_modify_inputs_in_place(tmp_path, dem):
+    """Arrays are reusable buffers: writing into them does not leak into the next block."""
+    grid = rio.grid_from_raster(dem)
+    ref = rio.read_full(dem)[0]
+
+    def func(arrays, masks, win):
+        out = arrays["dem"].copy()
+        arrays["dem"][...] = -123.0  # scribble over the buffer
+        return {"r": out}
+
+    out = str(tmp_path / "r.tif")
+    rio.process_blocks({"dem": dem}, {"r": (out, "float32", None)}, func, grid, block_rows=2)
+    assert np.array_equal(rio.read_full(out)[0], ref)
+
+
+@pytest.mark.parametrize("prefetch", [True, False])
+def test_write_error_leaves_no_output(tmp_path, dem, monkeypatch, prefetch):
+    """An error while writing (in the I/O thread) is raised and the partial files are removed."""
+    grid = rio.grid_from_raster(dem)
+    calls = []
+    real_write = rio._BlockWriter.write
+
+    def failing_write(self, prepared):
+        calls.append(prepared[1])
+        if len(calls) == 2:
+            raise OSError("disk full")
+        real_write(self, prepared)
+
+    monkeypatch.setattr(rio._BlockWriter, "write", failing_write)
+    out = tmp_path / "out" / "r.tif"
+    with pytest.raises(OSError, match="disk full"):
+        rio.process_blocks({"dem": dem}, {"r": (str(out), "float32", -1.0)}, lambda a, m, w: {"r": a["dem"]},
+                           grid, block_rows=2, prefetch=prefetch)
+    assert os.listdir(out.parent) == []
