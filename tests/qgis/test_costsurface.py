@@ -440,3 +440,26 @@ def test_reason_legend_names_combinations():
     assert labels[0] == "0: passable" and labels[1] == "4: snow too deep"
     assert labels[2] == "36: several limits: snow too deep, forbidden area"
     assert classes[0].color.alpha() == 0
+
+
+def test_condition_raster_range_checked_in_blocks(run_alg, data):
+    """An on-grid raster is range-checked block by block: one bad cell in the last block fails the run
+    with the raster's min/max and leaves no output; an off-grid raster is checked before the warp."""
+    t = data["tmp"] / "range"
+    t.mkdir()
+    m = np.full((NROWS, NCOLS), 150.0, "float32")
+    m[NROWS - 1, 2] = 1250.0
+    bad = make_raster(data["tmp"] / "m_last.tif", m)
+    outs = {n: str(t / f"{n}.tif") for n in ("OUTPUT_RESISTANCE", "OUTPUT_FRICTION", "OUTPUT_REASON",
+                                             "OUTPUT_SAFE_LOAD", "OUTPUT_ROLLING_COEFF", "OUTPUT_SINKAGE",
+                                             "OUTPUT_CHAINS", "OUTPUT_DISADVANTAGE")}
+    msg = error_of(run_alg, "costsurface", params(data, MOISTURE_RASTER=bad, BLOCK_ROWS=1, **outs))
+    assert "MOISTURE_RASTER" in msg and "from 150 to 1250" in msg
+    assert os.listdir(t) == []
+    # a coarser snow raster (20 m cells, warped onto the 10 m grid) with a negative depth
+    snow = np.zeros((NROWS // 2, NCOLS // 2), "float32")
+    snow[0, 0] = -0.5
+    coarse = make_raster(data["tmp"] / "snow20.tif", snow, cell=2 * CELL)
+    msg = error_of(run_alg, "costsurface", params(data, SNOW_DEPTH_RASTER=coarse, **outs))
+    assert "SNOW_DEPTH_RASTER" in msg and "from -0.5 to 0" in msg
+    assert os.listdir(t) == []
