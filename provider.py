@@ -21,7 +21,6 @@ class TerrainMobilityProvider(QgsProcessingProvider):
 
     def loadAlgorithms(self):  # noqa: N802
         from .algorithms import ALGORITHMS
-
         from .algorithms.models import load_models
 
         for cls in ALGORITHMS:
