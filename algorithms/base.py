@@ -14,6 +14,7 @@ from qgis.core import (
     QgsProcessingContext,
     QgsProcessingException,
     QgsProcessingLayerPostProcessorInterface,
+    QgsProcessingParameterNumber,
     QgsRasterLayer,
     QgsVectorLayer,
 )
@@ -82,6 +83,28 @@ class TerrainMobilityAlgorithm(QgsProcessingAlgorithm):
 
     def tr(self, text: str) -> str:
         return tr(text)
+
+    # --- parameters ------------------------------------------------------------
+    # Decimals shown in the dialog, by the unit suffix of the parameter name.
+    DECIMALS_BY_SUFFIX = (
+        ("_KG", 0), ("_KPA", 0), ("_KW", 0), ("_PCT", 1), ("_CM", 1), ("_CH", 0), ("_DEG", 1),
+        ("_M_PER_M", 4), ("_M_S", 2), ("_M", 3), ("_C", 1),
+    )
+
+    def addParameter(self, parameter, createOutput=True):  # noqa: N802, N803 (QGIS API names)
+        """Add a parameter; real-number boxes get a sensible number of decimals for their unit."""
+        if (
+            isinstance(parameter, QgsProcessingParameterNumber)
+            and parameter.dataType() == QgsProcessingParameterNumber.Double
+        ):
+            meta = parameter.metadata() or {}
+            wrapper = dict(meta.get("widget_wrapper") or {})
+            if "decimals" not in wrapper:
+                name = parameter.name()
+                wrapper["decimals"] = next((d for suf, d in self.DECIMALS_BY_SUFFIX if name.endswith(suf)), 2)
+                meta["widget_wrapper"] = wrapper
+                parameter.setMetadata(meta)
+        return super().addParameter(parameter, createOutput)
 
     # --- checks ----------------------------------------------------------------
     def check_parameters(self, parameters, context) -> List[str]:
