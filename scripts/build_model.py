@@ -29,6 +29,7 @@ def build():
         QgsProcessingModelChildParameterSource,
         QgsProcessingModelOutput,
         QgsProcessingModelParameter,
+        QgsProcessingParameterEnum,
         QgsProcessingParameterFeatureSource,
         QgsProcessingParameterField,
         QgsProcessingParameterNumber,
@@ -74,7 +75,12 @@ def build():
     param(QgsProcessingParameterFeatureSource("ROADS", "Roads (lines)", [D.TypeVectorLine]), 700, 240)
     param(QgsProcessingParameterString("ROAD_FILTER", "Roads that can take a landing (expression)",
                                        optional=True), 700, 300)
-    param(QgsProcessingParameterString("PRESET", "Machine preset id", defaultValue="jd1110d"), 700, 360)
+    from terrain_mobility.model.machine_io import preset_ids
+
+    ids = preset_ids()
+    preset = QgsProcessingParameterEnum("PRESET", "Machine preset", options=ids, defaultValue=ids[0])
+    preset.setUsesStaticStrings(True)
+    param(preset, 700, 360)
 
     P = QgsProcessingModelChildParameterSource.fromModelParameter
     C = QgsProcessingModelChildParameterSource.fromChildOutput
