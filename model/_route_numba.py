@@ -23,15 +23,16 @@ except Exception:  # noqa: BLE001 - any import failure means "no numba"
 
 AVAILABLE = numba is not None
 
-__all__ = ["AVAILABLE", "dijkstra_grid", "precompute_moves", "trace_grid", "jit_is_compiled"]
+__all__ = ["AVAILABLE", "dijkstra_grid", "dinitz_grid", "precompute_moves_rowmajor",
+           "trace_grid", "jit_is_compiled"]
 
 
-def _jit(func):
+def _jit(func, **opts):
     """``numba.njit`` with on-disk caching where possible, without it otherwise."""
     try:
-        return numba.njit(cache=True, nogil=True)(func)
+        return numba.njit(cache=True, nogil=True, **opts)(func)
     except Exception:  # noqa: BLE001 - no writable cache locator
-        return numba.njit(cache=False, nogil=True)(func)
+        return numba.njit(cache=False, nogil=True, **opts)(func)
 
 
 TILE_BITS = 4
@@ -47,7 +48,14 @@ def _tid(r, c, ntc):
             | ((r & _TMASK) << TILE_BITS) | (c & _TMASK))
 
 
-def _edge_cost(ra, ca, a, b, d, ntc, z, gx, gy, fbi, dis, has_dis, cross, geom, scal):
+def _cell(r, c, ntc, ncols):
+    """Storage index of cell (r, c): tiled (:func:`_tid`) when ``ntc`` > 0, row-major when 0."""
+    if ntc > 0:
+        return _tid(r, c, ntc)
+    return r * ncols + c
+
+
+def _edge_cost(ra, ca, a, b, d, ntc, ncols, z, gx, gy, fbi, dis, has_dis, cross, geom, scal):
     """Cost of the move a→b in direction d (inf where no-go); mirrors route.evaluate_moves.
 
     ``z``, ``gx``, ``gy``, ``fbi``: elevation, gradient (dz/dx east, dz/dy north) and F_b with
@@ -56,6 +64,8 @@ def _edge_cost(ra, ca, a, b, d, ntc, z, gx, gy, fbi, dis, has_dis, cross, geom, 
     that must be open.  ``geom[d]`` = (h, mx, my, |m|·tan(lateral limit), h·tan(−5°),
     h·tan(−15°)).  ``scal`` = (W, P_net, F_min, 1/v_max, P_net/v_min, time_cost, −10°,
     linear slope of table 3.1, k_min, cos(10°), sin(10°), 1/P_net).
+
+    ``ntc`` = 0: cells are stored row-major with ``ncols`` columns.
 
     Division-free rewrite of the same formulas: with s·μ_G = Δz for α ≥ −5°,
     E = s·F = Δz·W + s·F̄_b (F̄_b = ½(F_b(a)+F_b(b))), floored at s·F_min; the power
@@ -67,9 +77,9 @@ def _edge_cost(ra, ca, a, b, d, ntc, z, gx, gy, fbi, dis, has_dis, cross, geom, 
     if fa == np.inf or fbb == np.inf:
         return np.inf
     if cross[d, 0] != 0:
-        if fbi[_tid(ra + cross[d, 1], ca + cross[d, 2], ntc)] == np.inf:
+        if fbi[_cell(ra + cross[d, 1], ca + cross[d, 2], ntc, ncols)] == np.inf:
             return np.inf
-        if fbi[_tid(ra + cross[d, 3], ca + cross[d, 4], ntc)] == np.inf:
+        if fbi[_cell(ra + cross[d, 3], ca + cross[d, 4], ntc, ncols)] == np.inf:
             return np.inf
     h = geom[d, 0]
     mx = geom[d, 1]
@@ -143,38 +153,6 @@ def _grow_pool(pkey, pnode, pnext):
     return k2, n2, x2
 
 
-def _precompute(nrows, ncols, ntc, reverse, w, z, gx, gy, fbi, dis, has_dis, offs, cross, geom, scal):
-    """All move costs, in parallel: w[u, d] is the cost the search needs when it settles u.
-
-    Forward: w[a, d] = cost(a → a + off[d]).  Reverse: w[b, d] = cost(b − off[d] → b).
-    inf where the other cell is off the grid.  u is a tiled index (see :func:`_tid`).
-    """
-    ndir = offs.shape[0]
-    ntiles = w.shape[0] >> (2 * TILE_BITS)
-    for t in numba.prange(ntiles):
-        r0 = (t // ntc) << TILE_BITS
-        c0 = (t % ntc) << TILE_BITS
-        for k in range(TILE * TILE):
-            r = r0 + (k >> TILE_BITS)
-            c = c0 + (k & _TMASK)
-            u = (t << (2 * TILE_BITS)) | k
-            for d in range(ndir):
-                if reverse:
-                    rv = r - offs[d, 0]
-                    cv = c - offs[d, 1]
-                else:
-                    rv = r + offs[d, 0]
-                    cv = c + offs[d, 1]
-                if r >= nrows or c >= ncols or rv < 0 or rv >= nrows or cv < 0 or cv >= ncols:
-                    w[u, d] = np.inf
-                elif reverse:
-                    w[u, d] = _edge_cost(rv, cv, _tid(rv, cv, ntc), u, d, ntc, z, gx, gy, fbi, dis,
-                                         has_dis, cross, geom, scal)
-                else:
-                    w[u, d] = _edge_cost(r, c, u, _tid(rv, cv, ntc), d, ntc, z, gx, gy, fbi, dis,
-                                         has_dis, cross, geom, scal)
-
-
 def _dijkstra(nrows, ncols, ntc, sources, reverse, targets, limit, cost, back, pre, w,
               z, gx, gy, fbi, dis, has_dis, offs, cross, geom, scal):
     """Exact Dijkstra from ``sources`` (flat indices) on the directed grid.
@@ -183,9 +161,10 @@ def _dijkstra(nrows, ncols, ntc, sources, reverse, targets, limit, cost, back, p
     the last move.  Reverse: cost[a] = cheapest cost from a to a source, moves a→b
     evaluated in travel direction; back[a] = direction of the first move.  Stops when all
     ``targets`` are settled or the smallest key exceeds ``limit``; all cell indices
-    (sources, targets, cost, back, w, z, …) are tiled (:func:`_tid`); unsettled cells get
+    (sources, targets, cost, back, w, z, …) are tiled (:func:`_tid`), or row-major when
+    ``ntc`` = 0; unsettled cells get
     cost inf and back −1.  Returns the number of settled cells.  ``pre``: take move costs
-    from the table ``w`` (see :func:`_precompute`) instead of pricing them on the fly.
+    from the table ``w`` (see :func:`_precompute_rowmajor`) instead of pricing them on the fly.
     """
     n = cost.shape[0]
     ndir = offs.shape[0]
@@ -269,9 +248,13 @@ def _dijkstra(nrows, ncols, ntc, sources, reverse, targets, limit, cost, back, p
         settled += 1
         if remaining == 0 and targets.shape[0] > 0:
             break
-        tile = u >> (2 * TILE_BITS)
-        ru = ((tile // ntc) << TILE_BITS) | ((u >> TILE_BITS) & _TMASK)
-        cc = ((tile % ntc) << TILE_BITS) | (u & _TMASK)
+        if ntc > 0:
+            tile = u >> (2 * TILE_BITS)
+            ru = ((tile // ntc) << TILE_BITS) | ((u >> TILE_BITS) & _TMASK)
+            cc = ((tile % ntc) << TILE_BITS) | (u & _TMASK)
+        else:
+            ru = u // ncols
+            cc = u - ru * ncols
         for d in range(ndir):
             if reverse:
                 rv = ru - offs[d, 0]
@@ -281,15 +264,15 @@ def _dijkstra(nrows, ncols, ntc, sources, reverse, targets, limit, cost, back, p
                 cv = cc + offs[d, 1]
             if rv < 0 or rv >= nrows or cv < 0 or cv >= ncols:
                 continue
-            v = _tid(rv, cv, ntc)
+            v = _cell(rv, cv, ntc, ncols)
             if state[v] == 1:
                 continue
             if pre:
                 wd = w[u, d]
             elif reverse:
-                wd = _edge_cost(rv, cv, v, u, d, ntc, z, gx, gy, fbi, dis, has_dis, cross, geom, scal)
+                wd = _edge_cost(rv, cv, v, u, d, ntc, ncols, z, gx, gy, fbi, dis, has_dis, cross, geom, scal)
             else:
-                wd = _edge_cost(ru, cc, u, v, d, ntc, z, gx, gy, fbi, dis, has_dis, cross, geom, scal)
+                wd = _edge_cost(ru, cc, u, v, d, ntc, ncols, z, gx, gy, fbi, dis, has_dis, cross, geom, scal)
             nc = cu + wd
             if nc < cost[v]:
                 cost[v] = nc
@@ -317,6 +300,169 @@ def _dijkstra(nrows, ncols, ntc, sources, reverse, targets, limit, cost, back, p
     return settled
 
 
+def _precompute_rowmajor(nrows, ncols, reverse, w, wmin_row, wmax_row, z, gx, gy, fbi, dis, has_dis,
+                         offs, cross, geom, scal):
+    """All move costs of a row-major grid, in parallel over rows (the table of
+    :func:`_dijkstra`: forward w[a, d] = cost(a → a + off[d]), reverse w[b, d] =
+    cost(b − off[d] → b), inf off the grid).  Per row also the smallest positive and the
+    largest finite entry (``wmin_row``, ``wmax_row``; inf / 0 when the row has none), for
+    the bucket width of :func:`_dinitz`."""
+    ndir = offs.shape[0]
+    for r in numba.prange(nrows):
+        lo = np.inf
+        hi = 0.0
+        for c in range(ncols):
+            u = r * ncols + c
+            for d in range(ndir):
+                if reverse:
+                    rv = r - offs[d, 0]
+                    cv = c - offs[d, 1]
+                else:
+                    rv = r + offs[d, 0]
+                    cv = c + offs[d, 1]
+                if rv < 0 or rv >= nrows or cv < 0 or cv >= ncols:
+                    x = np.inf
+                elif reverse:
+                    x = _edge_cost(rv, cv, rv * ncols + cv, u, d, 0, ncols, z, gx, gy, fbi, dis,
+                                   has_dis, cross, geom, scal)
+                else:
+                    x = _edge_cost(r, c, u, rv * ncols + cv, d, 0, ncols, z, gx, gy, fbi, dis,
+                                   has_dis, cross, geom, scal)
+                w[u, d] = x
+                if x < np.inf:
+                    if x > hi:
+                        hi = x
+                    if 0.0 < x < lo:
+                        lo = x
+        wmin_row[r] = lo
+        wmax_row[r] = hi
+
+
+def _dinitz(nrows, ncols, sources, reverse, targets, limit, cost, back, w, offs, inv_delta, nbuckets, nxt, prv):
+    """Exact single/multi-source shortest paths with Dinitz's bucket algorithm (row-major cells).
+
+    Bucket width Δ = 1 / ``inv_delta`` must be below the smallest positive move cost of the
+    table ``w`` (:func:`_precompute_rowmajor`) by a relative margin larger than the
+    rounding of the costs (route.py uses 1e-6).  A cell whose tentative cost lies in the
+    current bucket [kΔ, (k+1)Δ) is then final: a route through any other unsettled cell
+    costs at least kΔ + w_min > (k+1)Δ.  So the cells of a bucket are settled in any
+    order (LIFO), a relaxation lands in a later bucket, and a settled cell is never
+    improved again (so no "settled" flag is needed: relaxing it fails ``nc < cost[v]``).
+    ``nbuckets`` ≥ ceil(w_max·inv_delta) + 2 buckets form a circular array of intrusive
+    doubly linked lists over the cells (``nxt``, ``prv``: int32 arrays of N cells, ``prv``
+    filled with −2 = "in no list"): O(1) insert, decrease-key and pop.
+
+    Arguments and results as :func:`_dijkstra` (forward / reverse, ``targets``,
+    ``limit``); returns the number of settled cells.
+    """
+    n = nrows * ncols
+    ndir = offs.shape[0]
+    foff = np.empty(ndir, np.int64)  # flat offset of the neighbour in direction d
+    for d in range(ndir):
+        if reverse:
+            foff[d] = -(offs[d, 0] * ncols + offs[d, 1])
+        else:
+            foff[d] = offs[d, 0] * ncols + offs[d, 1]
+    ntarget = targets.shape[0]
+    is_target = np.zeros(n if ntarget > 0 else 1, np.uint8)
+    remaining = 0
+    for t in targets:
+        if is_target[t] == 0:
+            is_target[t] = 1
+            remaining += 1
+    head = np.full(nbuckets, -1, np.int32)
+    queued = 0
+    for s in sources:
+        if prv[s] == -2 and cost[s] != 0.0:
+            cost[s] = 0.0
+            back[s] = -1
+            q = head[0]
+            nxt[s] = q
+            prv[s] = -1
+            if q >= 0:
+                prv[q] = s
+            head[0] = s
+            queued += 1
+    cur = 0
+    top = limit * inv_delta + 2.0  # no later bucket holds a cost ≤ limit
+    settled = 0
+    while queued > 0:
+        hb = cur % nbuckets
+        u = head[hb]
+        if u < 0:
+            cur += 1
+            if cur > top:
+                break
+            continue
+        q = nxt[u]
+        head[hb] = q
+        if q >= 0:
+            prv[q] = -1
+        prv[u] = -2
+        queued -= 1
+        cu = cost[u]
+        if cu > limit:  # final and above the limit: dropped (set to inf below)
+            continue
+        settled += 1
+        if ntarget > 0 and is_target[u] != 0:
+            remaining -= 1
+            if remaining == 0:
+                break
+        ru = u // ncols
+        cc = u - ru * ncols
+        interior = 2 <= ru < nrows - 2 and 2 <= cc < ncols - 2
+        for d in range(ndir):
+            wd = w[u, d]
+            if wd == np.inf:
+                continue
+            if interior:
+                v = u + foff[d]
+            else:
+                if reverse:
+                    rv = ru - offs[d, 0]
+                    cv = cc - offs[d, 1]
+                else:
+                    rv = ru + offs[d, 0]
+                    cv = cc + offs[d, 1]
+                if rv < 0 or rv >= nrows or cv < 0 or cv >= ncols:
+                    continue
+                v = rv * ncols + cv
+            nc = cu + wd
+            if nc < cost[v]:
+                p = prv[v]
+                if p != -2:  # queued: unlink v from its bucket
+                    kb = np.int64(cost[v] * inv_delta)
+                    if kb < cur:
+                        kb = cur
+                    q = nxt[v]
+                    if p >= 0:
+                        nxt[p] = q
+                    else:
+                        head[kb % nbuckets] = q
+                    if q >= 0:
+                        prv[q] = p
+                else:
+                    queued += 1
+                cost[v] = nc
+                back[v] = d
+                kb = np.int64(nc * inv_delta)
+                if kb < cur:
+                    kb = cur
+                hb2 = kb % nbuckets
+                q = head[hb2]
+                nxt[v] = q
+                prv[v] = -1
+                if q >= 0:
+                    prv[q] = v
+                head[hb2] = v
+    # cells still queued (stopped at the targets or the limit) and dropped ones are not exact
+    for i in range(n):
+        if prv[i] != -2 or cost[i] > limit:
+            cost[i] = np.inf
+            back[i] = -1
+    return settled
+
+
 def _trace(start, reverse, back, offs, ncols, max_steps):
     """Follow backlinks from ``start`` to a source; flat indices in walking order."""
     out = np.empty(max_steps + 1, np.int64)
@@ -337,16 +483,20 @@ def _trace(start, reverse, back, offs, ncols, max_steps):
 
 
 if AVAILABLE:
-    _tid = _jit(_tid)
-    _edge_cost = _jit(_edge_cost)
+    # inlined into the kernels at numba-IR level: a call per move would pass (and count
+    # references of) a dozen arrays
+    _tid = _jit(_tid, inline="always")
+    _cell = _jit(_cell, inline="always")
+    _edge_cost = _jit(_edge_cost, inline="always")
     _bitlen = _jit(_bitlen)
     _grow_pool = _jit(_grow_pool)
     _dijkstra = _jit(_dijkstra)
-    try:
-        _precompute = numba.njit(cache=True, nogil=True, parallel=True)(_precompute)
-    except Exception:  # noqa: BLE001
-        _precompute = numba.njit(cache=False, nogil=True, parallel=True)(_precompute)
     _trace = _jit(_trace)
+    _dinitz = _jit(_dinitz)
+    try:
+        _precompute_rowmajor = numba.njit(cache=True, nogil=True, parallel=True)(_precompute_rowmajor)
+    except Exception:  # noqa: BLE001
+        _precompute_rowmajor = numba.njit(cache=False, nogil=True, parallel=True)(_precompute_rowmajor)
 
 
 def dijkstra_grid(*args):
@@ -356,11 +506,18 @@ def dijkstra_grid(*args):
     return _dijkstra(*args)
 
 
-def precompute_moves(*args):
-    """Fill the (N, K) move-cost table in parallel (see :func:`_precompute`)."""
+def dinitz_grid(*args):
+    """Run the bucket kernel (see :func:`_dinitz` for the arguments)."""
     if not AVAILABLE:
         raise RuntimeError("numba is not available")
-    return _precompute(*args)
+    return _dinitz(*args)
+
+
+def precompute_moves_rowmajor(*args):
+    """Fill the row-major (N, K) move-cost table in parallel (see :func:`_precompute_rowmajor`)."""
+    if not AVAILABLE:
+        raise RuntimeError("numba is not available")
+    return _precompute_rowmajor(*args)
 
 
 def trace_grid(start, reverse, back, offs, ncols, max_steps):

@@ -434,7 +434,21 @@ def _kernel_tables(s: RouteSurface):
 
 
 PRECOMPUTE_MAX_BYTES = 2.0e9
-"""Largest move-cost table (N·K·8 bytes) the numba engine precomputes for a full search."""
+"""Largest move-cost table (N·K·8 bytes) the numba engine precomputes (else: on the fly)."""
+
+TABLE_MAX_CELLS_BOUNDED = 1 << 22
+"""A bounded search (targets or cost limit) on a grid of at most this many cells also uses
+the table + bucket kernel (windows of point-to-point routes); larger grids price moves on
+the fly and touch only the cells the search settles."""
+
+DINITZ_MARGIN = 1e-6
+"""Bucket width Δ = w_min·(1 − margin): the margin (relative) must exceed the rounding of
+the accumulated costs relative to w_min (≈ 2.2e-16 × number of buckets passed), so that
+a relaxation from the current bucket always lands in a later one."""
+
+DINITZ_MAX_BUCKETS = 1 << 22
+"""Largest circular bucket array (⌈w_max/Δ⌉ + 2) of the bucket kernel; beyond it (very
+unequal move costs, e.g. large coefficients of disadvantage) the radix heap is used."""
 
 
 def _to_tiles(a, fill, tile):
@@ -452,38 +466,75 @@ def _from_tiles(flat, shape, tile):
     return flat.reshape(ntr, ntc, tile, tile).transpose(0, 2, 1, 3).reshape(ntr * tile, ntc * tile)[:nr, :nc].copy()
 
 
-def _accumulate_numba(s: RouteSurface, src, reverse, targets, limit):
-    """Numba engine.  A full search (no targets, no limit) first fills the table of all
-    move costs in parallel and then runs Dijkstra over it; a bounded search (point to
-    point) prices moves on the fly and touches only the cells it settles.  Cells are
-    stored in tiles for memory locality (_route_numba.TILE)."""
+def _flat(a):
+    return np.ascontiguousarray(a).ravel()
+
+
+def _accumulate_table(s: RouteSurface, src, reverse, targets, limit):
+    """Numba engine with a move-cost table: fill the row-major (N, K) table of all move
+    costs in parallel (both cores), then run the bucket kernel (Dinitz) with width Δ =
+    w_min·(1 − DINITZ_MARGIN) from the table's smallest positive entry; when ⌈w_max/Δ⌉ + 2 exceeds
+    DINITZ_MAX_BUCKETS the radix-heap Dijkstra over the same table."""
     nr, nc = s.shape
+    n = nr * nc
+    k = s.neighbours
+    geom, scal = _kernel_tables(s)
+    has_dis = bool(np.any(s.disadvantage != 1.0))
+    dis = _flat(s.disadvantage) if has_dis else np.ones(1)
+    offs, cross = direction_offsets(k), _crossed_cells(k)
+    fbi = np.where(s.blocked, np.inf, s.resistance_kn).ravel()
+    w = np.empty((n, k), dtype=float)
+    wmin_row = np.empty(nr)
+    wmax_row = np.empty(nr)
+    _route_numba.precompute_moves_rowmajor(nr, nc, bool(reverse), w, wmin_row, wmax_row, _flat(s.dem),
+                                           _flat(s.dz_dx), _flat(s.dz_dy), fbi, dis, has_dis, offs, cross,
+                                           geom, scal)
+    del fbi
+    w_min, w_max = float(wmin_row.min()), float(wmax_row.max())
+    cost = np.full(n, np.inf)
+    back = np.full(n, -1, dtype=np.int8)
+    if not np.isfinite(w_min):  # no finite move at all
+        w_min = w_max = 1.0
+    delta = w_min * (1.0 - DINITZ_MARGIN)
+    nbuckets = int(np.ceil(w_max / delta)) + 2
+    dummy = np.zeros(1)
+    if nbuckets <= DINITZ_MAX_BUCKETS:
+        nxt = np.empty(n, dtype=np.int32)
+        prv = np.full(n, -2, dtype=np.int32)
+        settled = _route_numba.dinitz_grid(nr, nc, src, bool(reverse), targets, float(limit), cost, back, w,
+                                           offs, 1.0 / delta, nbuckets, nxt, prv)
+        del nxt, prv
+    else:
+        settled = _route_numba.dijkstra_grid(nr, nc, 0, src, bool(reverse), targets, float(limit), cost, back,
+                                             True, w, dummy, dummy, dummy, dummy, dis, has_dis, offs, cross,
+                                             geom, scal)
+    return cost.reshape(nr, nc), back.reshape(nr, nc), int(settled)
+
+
+def _accumulate_numba(s: RouteSurface, src, reverse, targets, limit):
+    """Numba engine.  A full search (no targets, no limit), or a bounded one on a grid of
+    at most TABLE_MAX_CELLS_BOUNDED cells, uses the move-cost table and the bucket kernel
+    (:func:`_accumulate_table`); a bounded search on a larger grid prices moves on the fly
+    and touches only the cells it settles (radix heap; cells stored in 16 × 16 tiles for
+    memory locality, _route_numba.TILE)."""
+    nr, nc = s.shape
+    k = s.neighbours
+    bounded = targets.size > 0 or np.isfinite(limit)
+    if nr * nc * k * 8 <= PRECOMPUTE_MAX_BYTES and (not bounded or nr * nc <= TABLE_MAX_CELLS_BOUNDED):
+        return _accumulate_table(s, src, reverse, targets, limit)
     tile = _route_numba.TILE
     ntc = -(-nc // tile)
     n = (-(-nr // tile)) * ntc * tile * tile
-    k = s.neighbours
     geom, scal = _kernel_tables(s)
     has_dis = bool(np.any(s.disadvantage != 1.0))
     dis = _to_tiles(s.disadvantage, 1.0, tile) if has_dis else np.ones(1)
     offs, cross = direction_offsets(k), _crossed_cells(k)
-    fbi = _to_tiles(np.where(s.blocked, np.inf, s.resistance_kn), np.inf, tile)
-    pre = targets.size == 0 and not np.isfinite(limit) and n * k * 8 <= PRECOMPUTE_MAX_BYTES
-    if pre:
-        cols = (_to_tiles(s.dem, 0.0, tile), _to_tiles(s.dz_dx, 0.0, tile), _to_tiles(s.dz_dy, 0.0, tile), fbi)
-        w = np.empty((n, k), dtype=float)
-        _route_numba.precompute_moves(nr, nc, ntc, bool(reverse), w, *cols, dis, has_dis, offs, cross, geom, scal)
-        del fbi, cols
-        dummy = np.zeros(1)
-        cols = (dummy, dummy, dummy, dummy)
-    else:
-        cell = np.empty((n, 4), dtype=float)  # one cache line per cell for the on-the-fly search
-        cell[:, 0] = _to_tiles(s.dem, 0.0, tile)
-        cell[:, 1] = _to_tiles(s.dz_dx, 0.0, tile)
-        cell[:, 2] = _to_tiles(s.dz_dy, 0.0, tile)
-        cell[:, 3] = fbi
-        del fbi
-        cols = (cell[:, 0], cell[:, 1], cell[:, 2], cell[:, 3])
-        w = np.empty((1, k), dtype=float)
+    cell = np.empty((n, 4), dtype=float)  # one cache line per cell for the on-the-fly search
+    cell[:, 0] = _to_tiles(s.dem, 0.0, tile)
+    cell[:, 1] = _to_tiles(s.dz_dx, 0.0, tile)
+    cell[:, 2] = _to_tiles(s.dz_dy, 0.0, tile)
+    cell[:, 3] = _to_tiles(np.where(s.blocked, np.inf, s.resistance_kn), np.inf, tile)
+    w = np.empty((1, k), dtype=float)
 
     def tiled(flat):
         r, c = np.divmod(flat, nc)
@@ -492,10 +543,10 @@ def _accumulate_numba(s: RouteSurface, src, reverse, targets, limit):
     cost = np.full(n, np.inf)
     back = np.full(n, -1, dtype=np.int8)
     settled = _route_numba.dijkstra_grid(
-        nr, nc, ntc, tiled(src), bool(reverse), tiled(targets), float(limit), cost, back, pre, w,
-        *cols, dis, has_dis, offs, cross, geom, scal,
+        nr, nc, ntc, tiled(src), bool(reverse), tiled(targets), float(limit), cost, back, False, w,
+        cell[:, 0], cell[:, 1], cell[:, 2], cell[:, 3], dis, has_dis, offs, cross, geom, scal,
     )
-    del w, cols
+    del w, cell
     return _from_tiles(cost, (nr, nc), tile), _from_tiles(back, (nr, nc), tile), int(settled)
 
 
