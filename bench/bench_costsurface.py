@@ -8,7 +8,10 @@ water, disadvantage and clearance polygons.  Each run is a fresh subprocess (hea
 QGIS, processing.run) that reports wall time of the algorithm and its peak RSS
 (``ru_maxrss``) and the RSS after QGIS start-up.  Median of ``--runs`` runs.
 
-    .venv/bin/python bench/bench_costsurface.py --factors 2 4 --runs 3 [--block-rows N]
+    .venv/bin/python bench/bench_costsurface.py --factors 2 4 --runs 3 [--block-rows N] [--cpu 0]
+
+``--cpu N`` pins every run to one CPU (the one-core figure; the block engine's I/O thread then
+shares that core).  CPU s is the run's user + system time (all its threads).
 
 Run it with PATH=/usr/bin:/bin, no PYTHON* variables, QT_QPA_PLATFORM=offscreen.
 """
@@ -120,16 +123,20 @@ plugin = TerrainMobilityPlugin(None); plugin.initProcessing()
 import processing
 params = json.loads(sys.argv[2])
 base_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+r0 = resource.getrusage(resource.RUSAGE_SELF)
 t0 = time.perf_counter()
 processing.run("terrainmobility:costsurface", params, context=QgsProcessingContext(),
                feedback=QgsProcessingFeedback())
 dt = time.perf_counter() - t0
-peak_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-print("RESULT " + json.dumps({"seconds": dt, "peak_mb": peak_kb / 1024.0, "base_mb": base_kb / 1024.0}))
+r1 = resource.getrusage(resource.RUSAGE_SELF)
+cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+peak_kb = r1.ru_maxrss
+print("RESULT " + json.dumps({"seconds": dt, "cpu_s": cpu, "peak_mb": peak_kb / 1024.0,
+                              "base_mb": base_kb / 1024.0}))
 """
 
 
-def run_once(paths: dict, folder: str, block_rows=None) -> dict:
+def run_once(paths: dict, folder: str, block_rows=None, cpu=None) -> dict:
     params = {
         "DEM": paths["dem"], "SOIL": paths["soil"], "PRESET": "jd1110d",
         "MOISTURE_RASTER": paths["moisture"], "SNOW_DEPTH_RASTER": paths["snow"],
@@ -146,8 +153,9 @@ def run_once(paths: dict, folder: str, block_rows=None) -> dict:
         params["BLOCK_ROWS"] = block_rows
     env = {k: v for k, v in os.environ.items() if not k.startswith("PYTHON")}
     env.update(PATH="/usr/bin:/bin", QT_QPA_PLATFORM="offscreen")
+    pin = (lambda: os.sched_setaffinity(0, {cpu})) if cpu is not None else None
     proc = subprocess.run([sys.executable, "-c", CHILD, ROOT, json.dumps(params)], capture_output=True,
-                          text=True, env=env, check=False)
+                          text=True, env=env, check=False, preexec_fn=pin)
     for line in proc.stdout.splitlines():
         if line.startswith("RESULT "):
             return json.loads(line[7:])
@@ -160,11 +168,13 @@ def main(argv=None) -> int:
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--block-rows", type=int, default=None)
     ap.add_argument("--workdir", default=None)
+    ap.add_argument("--cpu", type=int, default=None,
+                    help="pin each run to this one CPU (os.sched_setaffinity): the one-core figure")
     args = ap.parse_args(argv)
     folder = args.workdir or tempfile.mkdtemp(prefix="bench_costsurface_")
     os.makedirs(folder, exist_ok=True)
-    print("| factor | cells | runs | median s | Mcells/s | peak RSS MB | RSS after QGIS start MB |")
-    print("|---|---|---|---|---|---|---|")
+    print("| factor | cells | runs | median s | Mcells/s | median CPU s | peak RSS MB | RSS after QGIS start MB |")
+    print("|---|---|---|---|---|---|---|---|")
     for factor in args.factors:
         t0 = time.perf_counter()
         paths = make_inputs(folder, factor)
@@ -174,12 +184,13 @@ def main(argv=None) -> int:
         ds = gdal.Open(paths["dem"])
         n = ds.RasterXSize * ds.RasterYSize
         ds = None
-        results = [run_once(paths, folder, args.block_rows) for _ in range(args.runs)]
+        results = [run_once(paths, folder, args.block_rows, args.cpu) for _ in range(args.runs)]
         sec = statistics.median(r["seconds"] for r in results)
+        cpu = statistics.median(r["cpu_s"] for r in results)
         peak = statistics.median(r["peak_mb"] for r in results)
         base = statistics.median(r["base_mb"] for r in results)
-        print(f"| {factor} | {n / 1e6:.2f} M | {args.runs} | {sec:.2f} | {n / sec / 1e6:.2f} | {peak:.0f} | "
-              f"{base:.0f} |  (inputs made in {prep:.1f} s; runs: "
+        print(f"| {factor} | {n / 1e6:.2f} M | {args.runs} | {sec:.2f} | {n / sec / 1e6:.2f} | {cpu:.2f} | "
+              f"{peak:.0f} | {base:.0f} |  (inputs made in {prep:.1f} s; runs: "
               + ", ".join(f"{r['seconds']:.2f}" for r in results) + ")", flush=True)
     return 0
 
