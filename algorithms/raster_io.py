@@ -554,7 +554,7 @@ BlockFunc = Callable[[dict[str, np.ndarray], dict[str, np.ndarray], Window], Map
 def process_blocks(inputs: Mapping[str, str], outputs: Mapping[str, OutputSpec | tuple],
                    func: BlockFunc, grid: GridSpec, block_rows: int | None = None, halo: int = 0,
                    feedback=None, creation_options=DEFAULT_CREATION_OPTIONS,
-                   progress_range: tuple[float, float] = (0.0, 100.0), prefetch: bool = True) -> dict[str, str]:
+                   progress_range: tuple[float, float] = (0.0, 100.0), prefetch: bool = False) -> dict[str, str]:
     """Run ``func`` block by block over aligned rasters and write its outputs atomically.
 
     ``inputs``: name → path of a raster already on ``grid`` (see :func:`align_raster`).
@@ -571,10 +571,13 @@ def process_blocks(inputs: Mapping[str, str], outputs: Mapping[str, OutputSpec |
     ``block_rows`` the blocks are whole tile rows (:func:`tile_aligned_block_rows`), so
     every compressed tile is read and written once.  With ``prefetch`` one I/O thread
     reads the next block and writes (compresses) the previous one while ``func``
-    computes (GDAL releases the GIL); the results are the same either way.
+    computes (GDAL releases the GIL); the results are the same either way.  It pays only
+    with an idle second core: on one core (or a busy machine) the interleaved thread made
+    the cost-surface benchmark ~40 % slower (cache and GIL hand-offs), hence off by default.
 
-    Memory: two blocks of every input, one of every output plus ``func``'s temporaries;
-    GDAL block caches are flushed after each block.  Returns name → final path.
+    Memory: one block of every input (two with ``prefetch``) and of every output plus
+    ``func``'s temporaries; GDAL block caches are flushed after each block.  Returns name →
+    final path.
     Raises :class:`ProcessingCanceled` when ``feedback.isCanceled()``; on cancel or any
     exception the partial files are deleted and no output file is created.
     """

@@ -396,3 +396,12 @@ def test_write_error_leaves_no_output(tmp_path, dem, monkeypatch, prefetch):
         rio.process_blocks({"dem": dem}, {"r": (str(out), "float32", -1.0)}, lambda a, m, w: {"r": a["dem"]},
                            grid, block_rows=2, prefetch=prefetch)
     assert os.listdir(out.parent) == []
+
+
+def test_cancel_with_io_thread_leaves_no_output(tmp_path, dem):
+    grid = rio.grid_from_raster(dem)
+    out = tmp_path / "out" / "res.tif"
+    with pytest.raises(rio.ProcessingCanceled):
+        rio.process_blocks({"dem": dem}, {"r": (str(out), "float32", -1.0)},
+                           lambda a, m, w: {"r": a["dem"]}, grid, block_rows=2, feedback=Feedback(2), prefetch=True)
+    assert os.listdir(out.parent) == []
