@@ -35,7 +35,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-DEM = Path("/work/shared/data/srtm_bigtujunga30m_utm11.tif")
+DEM = Path(os.environ.get("TM_BENCH_DEM", ROOT / ".." / "shared" / "data" / "srtm_bigtujunga30m_utm11.tif"))
 SIZE = (4788, 2572)
 START = (1286, 2394)               # row, col of the start (raster centre)
 END = (1286 + 190, 2394 + 190)     # 190·√2·7.5 m ≈ 2015 m away
@@ -186,8 +186,8 @@ def main():
                   outputType=gdal.GDT_Float32)
         gt = gdal.Open(str(tif)).GetGeoTransform()
         rows = {}
-        cold = dict(os.environ, NUMBA_CACHE_DIR=str(Path(tmp) / "numba_cache"))
-        for nb in (8, 16):
+        for nb in (8, 16):  # one empty cache directory per neighbourhood: each cold start compiles
+            cold = dict(os.environ, NUMBA_CACHE_DIR=str(Path(tmp) / f"numba_cache_{nb}"))
             rows[f"compile{nb}_cold"] = run_worker("--worker", "compile", "--nb", str(nb), env=cold)
             rows[f"compile{nb}_warm"] = run_worker("--worker", "compile", "--nb", str(nb))
         for nb in (8, 16):

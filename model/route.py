@@ -71,6 +71,7 @@ __all__ = [
     "route_statistics",
     "point_problem",
     "route_point_to_point",
+    "route_cost_lower_bound",
     "routes_to_nearest_end",
     "routes_to_every_end",
     "backlink_degrees",
@@ -220,6 +221,7 @@ class RouteSurface:
 
     _res_nogo: np.ndarray = field(default=None, repr=False)
     _dem_nodata: np.ndarray = field(default=None, repr=False)
+    _bounds: Optional[Tuple[float, float]] = field(default=None, repr=False)
 
 
 def prepare_surface(
@@ -511,16 +513,19 @@ def _accumulate_table(s: RouteSurface, src, reverse, targets, limit):
     return cost.reshape(nr, nc), back.reshape(nr, nc), int(settled)
 
 
-def _accumulate_numba(s: RouteSurface, src, reverse, targets, limit):
+def _accumulate_numba(s: RouteSurface, src, reverse, targets, limit, table=None):
     """Numba engine.  A full search (no targets, no limit), or a bounded one on a grid of
-    at most TABLE_MAX_CELLS_BOUNDED cells, uses the move-cost table and the bucket kernel
+    at most TABLE_MAX_CELLS_BOUNDED cells (``table`` None; True: always while the table
+    fits in PRECOMPUTE_MAX_BYTES), uses the move-cost table and the bucket kernel
     (:func:`_accumulate_table`); a bounded search on a larger grid prices moves on the fly
     and touches only the cells it settles (radix heap; cells stored in 16 × 16 tiles for
     memory locality, _route_numba.TILE)."""
     nr, nc = s.shape
     k = s.neighbours
     bounded = targets.size > 0 or np.isfinite(limit)
-    if nr * nc * k * 8 <= PRECOMPUTE_MAX_BYTES and (not bounded or nr * nc <= TABLE_MAX_CELLS_BOUNDED):
+    if table is None:
+        table = not bounded or nr * nc <= TABLE_MAX_CELLS_BOUNDED
+    if table and nr * nc * k * 8 <= PRECOMPUTE_MAX_BYTES:
         return _accumulate_table(s, src, reverse, targets, limit)
     tile = _route_numba.TILE
     ntc = -(-nc // tile)
@@ -615,6 +620,7 @@ def accumulate(
     targets: Optional[Sequence[Tuple[int, int]]] = None,
     cost_limit: float = np.inf,
     engine: str = "auto",
+    table: Optional[bool] = None,
 ) -> Accumulation:
     """Exact accumulated cost from (or, ``reverse=True``, to) a set of source cells.
 
@@ -623,7 +629,9 @@ def accumulate(
     travel direction (the reversed graph).  ``targets`` (numba engine): stop as soon as
     all are settled; ``cost_limit``: stop above it.  Cells not settled when the search
     stops get cost inf and backlink −1 (the values present are exact).  Sources on
-    blocked cells are allowed but cannot move.
+    blocked cells are allowed but cannot move.  ``table`` (numba engine): True = always
+    price all moves first (bucket kernel), False = on the fly for bounded searches, None =
+    by grid size (see :func:`_accumulate_numba`); same results.
     """
     eng = _pick_engine(engine)
     src = _as_flat(sources, surface.shape)
@@ -631,7 +639,7 @@ def accumulate(
         raise ValueError("at least one source cell is needed")
     tgt = np.zeros(0, np.int64) if targets is None else _as_flat(targets, surface.shape)
     if eng == "numba":
-        cost, back, settled = _accumulate_numba(surface, src, reverse, tgt, cost_limit)
+        cost, back, settled = _accumulate_numba(surface, src, reverse, tgt, cost_limit, table)
     else:
         cost, back, settled = _accumulate_scipy(surface, src, reverse, cost_limit)
     return Accumulation(cost=cost, backlink=back, reverse=bool(reverse), sources=src,
@@ -726,18 +734,168 @@ def _fail(i, j, msg):
     return Route(start_index=i, end_index=j, path=None, stats={"cost": np.inf}, status="error", message=msg)
 
 
+def _sub_surface(s: RouteSurface, r0: int, r1: int, c0: int, c1: int) -> RouteSurface:
+    """The surface cut to rows r0:r1, columns c0:c1 (copies).  The gradients are those of
+    the whole surface, so every move inside the window costs exactly what it costs in the
+    whole grid (a window cut from the DEM would change them at its border)."""
+    def cut(a):
+        return np.ascontiguousarray(a[r0:r1, c0:c1])
+
+    sub = RouteSurface(
+        dem=cut(s.dem), resistance_kn=cut(s.resistance_kn), disadvantage=cut(s.disadvantage),
+        blocked=cut(s.blocked), dz_dx=cut(s.dz_dx), dz_dy=cut(s.dz_dy), cellsize_x=s.cellsize_x,
+        cellsize_y=s.cellsize_y, weight_kn=s.weight_kn, net_power_kw=s.net_power_kw, f_min_kn=s.f_min_kn,
+        max_speed_m_s=s.max_speed_m_s, neighbours=s.neighbours, cost=s.cost,
+        lateral_limit_deg=s.lateral_limit_deg, params=s.params,
+    )
+    sub._res_nogo = cut(s._res_nogo)
+    sub._dem_nodata = cut(s._dem_nodata)
+    return sub
+
+
+def _bound_terms(s: RouteSurface) -> Tuple[float, float]:
+    """(F_b lower bound in kN, k lower bound) over the open cells, for :func:`route_cost_lower_bound`.
+
+    Every go move a→b has ½(F_b(a) + F_b(b)) ≥ min F_b and k ≥ max(k_min, min k).  The
+    slope part: μ_G(α) ≥ sin α + g with g = min over α of (μ_G(α) − sin α) (0 with the
+    paper's table 3.1: the expulsive and steep-downhill pieces lie above sin α), so
+    s·F ≥ Δz·W + s·(F̄_b + g·W).
+    """
+    if getattr(s, "_bounds", None) is None:
+        open_ = ~s.blocked
+        fb_min = float(np.min(s.resistance_kn, where=open_, initial=np.inf))
+        k_min = float(np.min(s.disadvantage, where=open_, initial=np.inf))
+        alpha = np.linspace(-90.0, 0.0, 90001)
+        g = float(np.min(slope_resistance_coeff(alpha, s.params) - np.sin(np.radians(alpha))))
+        g = min(0.0, g) - 1e-12
+        s._bounds = (max(0.0, fb_min + g * s.weight_kn) if np.isfinite(fb_min) else 0.0,
+                     max(s.params.disadvantage_min, k_min if np.isfinite(k_min) else 0.0))
+    return s._bounds
+
+
+def route_cost_lower_bound(surface: RouteSurface, distance_m, rise_m) -> np.ndarray:
+    """A lower bound of the cost of any route whose moves have a horizontal length of at
+    least ``distance_m`` in total and whose end lies ``rise_m`` above its start.
+
+    Per go move: s·F ≥ s·F_min (the floor) and s·F ≥ Δz·W + s·(F̄_b + g·W) (see
+    :func:`_bound_terms`); summed, with Σs ≥ Σh ≥ distance: E ≥ max(F_min·D, W·Δz_total +
+    F_b,lo·D).  Energy cost ≥ k_lo·E; time cost = Σ max(s/v_max, s·F/P_net)·k ≥
+    k_lo·max(D/v_max, E/P_net).
+    """
+    fb_lo, k_lo = _bound_terms(surface)
+    d = np.asarray(distance_m, dtype=float)
+    e = np.maximum(surface.f_min_kn * d, surface.weight_kn * np.asarray(rise_m, dtype=float) + fb_lo * d)
+    if surface.cost == "energy":
+        return k_lo * e
+    return k_lo * np.maximum(d / surface.max_speed_m_s, e / surface.net_power_kw)
+
+
+def _window_exit_bound(s: RouteSurface, start, end, box) -> float:
+    """Lower bound of the cost of every start→end route that visits a cell outside ``box``
+    = (r0, r1, c0, c1) (half open).  Such a route passes a cell o beyond one side of the
+    box, and its straight line start→o crosses the line of cell centres just outside that
+    side, at a point p with |s−p| + |p−e| ≤ |s−o| + |o−e| ≤ the route's horizontal
+    length.  The minimum of |s−p| + |p−e| over that line is |s − e′| with e′ the end
+    mirrored in the line.  Sides on the grid edge have no outside."""
+    nr, nc = s.shape
+    r0, r1, c0, c1 = box
+    (sr, sc), (er, ec) = start, end
+    mirrored = []
+    if r0 > 0:
+        mirrored.append((2 * (r0 - 1) - er, ec))
+    if r1 < nr:
+        mirrored.append((2 * r1 - er, ec))
+    if c0 > 0:
+        mirrored.append((er, 2 * (c0 - 1) - ec))
+    if c1 < nc:
+        mirrored.append((er, 2 * c1 - ec))
+    if not mirrored:
+        return np.inf
+    d = min(np.hypot((sr - mr) * s.cellsize_y, (sc - mc) * s.cellsize_x) for mr, mc in mirrored)
+    rise = float(s.dem[er, ec] - s.dem[sr, sc])
+    return float(route_cost_lower_bound(s, d, rise))
+
+
+def _reaches_window_border(cost, box, shape) -> bool:
+    """True when a cell within two cells (a knight move) of an open side of the window
+    ``box`` has a finite cost: only then can a route of the window continue outside."""
+    nr, nc = shape
+    r0, r1, c0, c1 = box
+    ring = []
+    if r0 > 0:
+        ring.append(cost[:2])
+    if r1 < nr:
+        ring.append(cost[-2:])
+    if c0 > 0:
+        ring.append(cost[:, :2])
+    if c1 < nc:
+        ring.append(cost[:, -2:])
+    return any(bool(np.isfinite(x).any()) for x in ring)
+
+
 def route_point_to_point(surface: RouteSurface, start, end, *, engine: str = "auto",
-                         cost_limit: float = np.inf) -> Route:
-    """Cheapest route start→end: forward search that stops when ``end`` is settled."""
+                         cost_limit: float = np.inf, window_margin_m: Optional[float] = 500.0) -> Route:
+    """Cheapest route start→end: forward search that stops when ``end`` is settled.
+
+    The search runs in windows (cut with :func:`_sub_surface`, so no whole-grid array is
+    built): first the bounding box of start and end grown by max(``window_margin_m``,
+    ½ start–end distance) on every side.  A window's route is the optimum of the whole
+    grid when its cost C is ≤ the lower bound B of every route that leaves the window
+    (:func:`_window_exit_bound`).  Otherwise C is still an upper bound of the optimum, so
+    the next window is the smallest (margin grown in steps of 25 %) whose B ≥ C: its
+    route is then accepted.  Without any route in the window: if no cell within two cells
+    of an open side was reached, the start's reachable region is enclosed in the window and
+    there is no route at all; else the margin doubles (when ``cost_limit`` is finite: until
+    B > cost_limit).  A window of more than half the grid becomes the whole grid;
+    ``window_margin_m=None`` searches the whole grid at once.  Same result as without
+    windows (cost exact; the path may differ only between equal-cost routes).
+    """
     bad = point_problem(surface, [start], "start")[0] or point_problem(surface, [end], "end")[0]
     if bad:
         return _fail(0, 0, bad)
-    acc = accumulate(surface, [start], targets=[end], cost_limit=cost_limit, engine=engine)
-    path = trace_path(acc, int(end[0]), int(end[1]))
+    nr, nc = surface.shape
+    (sr, sc), (er, ec) = (int(start[0]), int(start[1])), (int(end[0]), int(end[1]))
+    dist = float(np.hypot((er - sr) * surface.cellsize_y, (ec - sc) * surface.cellsize_x))
+
+    def window(margin):
+        mr = int(min(nr, np.ceil(margin / surface.cellsize_y)))
+        mc = int(min(nc, np.ceil(margin / surface.cellsize_x)))
+        return (max(0, min(sr, er) - mr), min(nr, max(sr, er) + mr + 1),
+                max(0, min(sc, ec) - mc), min(nc, max(sc, ec) + mc + 1))
+
+    margin = np.inf if window_margin_m is None else max(float(window_margin_m), 0.5 * dist, 1.0)
+    while True:
+        box = window(margin)
+        if (box[1] - box[0]) * (box[3] - box[2]) * 2 > nr * nc:
+            box = (0, nr, 0, nc)  # more than half the grid: search it all at once
+        whole = box == (0, nr, 0, nc)
+        r0, c0 = box[0], box[2]
+        sub = surface if whole else _sub_surface(surface, *box)
+        acc = accumulate(sub, [(sr - r0, sc - c0)], targets=[(er - r0, ec - c0)], cost_limit=cost_limit,
+                         engine=engine, table=True)
+        found = float(acc.cost[er - r0, ec - c0])
+        if whole:
+            break
+        exit_bound = _window_exit_bound(surface, (sr, sc), (er, ec), box)
+        if found <= exit_bound or exit_bound > cost_limit:
+            break
+        if not np.isfinite(found) and not _reaches_window_border(acc.cost, box, surface.shape):
+            break  # the search exhausted the window without touching its open sides: no route at all
+        need = min(found, cost_limit) if np.isfinite(min(found, cost_limit)) else None
+        if need is None:
+            margin *= 2.0
+            continue
+        while True:  # smallest window whose exit bound covers the upper bound (no search)
+            margin *= 1.25
+            box = window(margin)
+            if box == (0, nr, 0, nc) or _window_exit_bound(surface, (sr, sc), (er, ec), box) >= need:
+                break
+    path = trace_path(acc, er - r0, ec - c0)
     if path is None:
         return _fail(0, 0, "no route possible from start 0 to end 0")
+    path = [(r + r0, c + c0) for r, c in path]
     stats = route_statistics(surface, path)
-    stats["cost"] = float(acc.cost[int(end[0]), int(end[1])])
+    stats["cost"] = found
     return Route(0, 0, path, stats)
 
 

@@ -356,3 +356,98 @@ def test_bad_arguments():
         R.accumulate(surface(z), [(9, 9)])
     with pytest.raises(ValueError):
         R.accumulate(surface(z), [(0, 0)], engine="gpu")
+
+
+# ------------------------------------------------------------- kernels, lower bound, windows
+def _steep_surface(nb, cost, shape=(45, 37)):
+    z = rough_dem(shape, seed=7, amp=1.2)
+    fb = np.random.default_rng(2).uniform(3.0, 60.0, z.shape)
+    fb[20:30, 12] = np.inf
+    k = np.ones(z.shape)
+    k[30:40, 2:10] = 2.5
+    k[10, 25:30] = np.inf
+    return surface(z, fb=fb, nb=nb, cost=cost, disadvantage=k, lateral_limit_deg=20.0)
+
+
+@pytest.mark.skipif(not R.numba_available(), reason="numba not installed")
+@pytest.mark.parametrize("nb", [8, 16])
+@pytest.mark.parametrize("reverse", [False, True])
+def test_every_numba_kernel_matches_scipy(nb, reverse, monkeypatch):
+    """Bucket kernel (Dinitz), radix heap over the same table, on-the-fly radix heap: all
+    equal the scipy engine for full, target-bounded and cost-limited searches."""
+    s = _steep_surface(nb, "energy")
+    src = [(22, 18), (2, 30)]
+    ref = R.accumulate(s, src, reverse=reverse, engine="scipy")
+    fin = np.where(np.isfinite(ref.cost), ref.cost, np.nan)
+    far = np.unravel_index(np.nanargmin(np.abs(fin - np.nanmedian(fin))), fin.shape)
+    limit = float(np.nanpercentile(fin, 30))
+    variants = {"dinitz": dict(table=True), "onthefly": dict(table=False)}
+    for name in ("dinitz", "radix_table", "onthefly"):
+        if name == "radix_table":
+            monkeypatch.setattr(R, "DINITZ_MAX_BUCKETS", 0)
+        kw = variants.get(name, dict(table=True))
+        full = R.accumulate(s, src, reverse=reverse, engine="numba", **kw)
+        if name != "onthefly":  # the on-the-fly kernel is only used for bounded searches
+            np.testing.assert_array_equal(np.isfinite(full.cost), np.isfinite(ref.cost))
+            np.testing.assert_allclose(full.cost, ref.cost, rtol=1e-9, err_msg=name)
+        tgt = R.accumulate(s, src, reverse=reverse, targets=[far], engine="numba", **kw)
+        done = np.isfinite(tgt.cost)
+        assert done[far] and done.sum() < np.isfinite(ref.cost).sum(), name
+        np.testing.assert_allclose(tgt.cost[done], ref.cost[done], rtol=1e-9, err_msg=name)
+        lim = R.accumulate(s, src, reverse=reverse, cost_limit=limit, engine="numba", **kw)
+        # exactly the cells within the limit (up to rounding at the limit itself)
+        inside = np.isfinite(ref.cost) & (ref.cost <= limit * (1 - 1e-9))
+        assert np.isfinite(lim.cost)[inside].all() and not (np.isfinite(lim.cost) & ~np.isfinite(ref.cost)).any()
+        assert np.all(lim.cost[np.isfinite(lim.cost)] <= limit)
+        np.testing.assert_allclose(lim.cost[inside], ref.cost[inside], rtol=1e-9, err_msg=name)
+        monkeypatch.undo()
+
+
+@pytest.mark.parametrize("cost", ["energy", "time"])
+@pytest.mark.parametrize("nb", [8, 16])
+def test_route_cost_lower_bound_never_exceeds_the_optimum(cost, nb):
+    """The bound behind the point-to-point windows: for every reached cell, the bound from
+    its straight-line distance and rise is ≤ its exact accumulated cost (scipy engine)."""
+    s = _steep_surface(nb, cost)
+    sr, sc = 22, 18
+    acc = R.accumulate(s, [(sr, sc)], engine="scipy")
+    rr, cc = np.nonzero(np.isfinite(acc.cost))
+    dist = np.hypot((rr - sr) * s.cellsize_y, (cc - sc) * s.cellsize_x)
+    lb = R.route_cost_lower_bound(s, dist, s.dem[rr, cc] - s.dem[sr, sc])
+    assert np.all(lb <= acc.cost[rr, cc] * (1 + 1e-12))
+    assert np.all(lb[dist > 0] > 0)
+    # the per-metre terms: min F_b of the open cells (table 3.1 lies above sin α, so no
+    # slope correction) and k_lo = 1 (k is 1 or 2.5 on open cells)
+    fb_lo, k_lo = R._bound_terms(s)
+    open_fb = s.resistance_kn[~s.blocked]
+    assert fb_lo == pytest.approx(open_fb.min(), abs=1e-9) and 3.0 < fb_lo < 3.5 and k_lo == 1.0
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+@pytest.mark.parametrize("nb", [8, 16])
+def test_point_to_point_window_grows_until_the_route_is_exact(engine, nb):
+    """A wall with one gap far from the straight line: the first window (margin 20 m)
+    holds no route, the route found later detours through the gap and costs exactly the
+    whole-grid optimum; an easy route is accepted in the first window."""
+    z = rough_dem((120, 60), seed=3, amp=0.3)
+    fb = np.full(z.shape, FB)
+    fb[:119, 30] = np.inf             # wall, open only at row 119
+    s = surface(z, fb=fb, nb=nb)
+    start, end = (20, 25), (20, 35)
+    full = R.accumulate(s, [start], engine=engine)
+    route = R.route_point_to_point(s, start, end, engine=engine, window_margin_m=20.0)
+    assert route.status == "ok"
+    assert route.cost == pytest.approx(full.cost[end], rel=1e-12)
+    assert max(r for r, _ in route.path) >= 118           # through the gap
+    assert path_cost(s, route.path) == pytest.approx(route.cost, rel=1e-9)
+    whole = R.route_point_to_point(s, start, end, engine=engine, window_margin_m=None)
+    assert whole.cost == pytest.approx(route.cost, rel=1e-12)
+    easy = R.route_point_to_point(s, (60, 5), (70, 12), engine=engine, window_margin_m=20.0)
+    assert easy.cost == pytest.approx(R.accumulate(s, [(60, 5)], engine=engine).cost[70, 12], rel=1e-12)
+    # enclosed start: the first window already proves there is no route
+    fb2 = fb.copy()
+    fb2[40:47, 10] = fb2[40:47, 16] = np.inf
+    fb2[40, 10:17] = fb2[46, 10:17] = np.inf
+    none = R.route_point_to_point(surface(z, fb=fb2, nb=nb), (43, 13), (100, 50), engine=engine,
+                                  window_margin_m=20.0)
+    assert none.status == "error" and "no route possible" in none.message
