@@ -43,6 +43,8 @@ unreached cells.
 
 from __future__ import annotations
 
+import contextlib
+import functools
 from dataclasses import dataclass, field
 from typing import List, Optional, Sequence, Tuple
 
@@ -94,6 +96,33 @@ COST_KINDS = ("energy", "time")
 _CODE_OF_OFFSET = np.full((5, 5), -1, dtype=np.int64)
 for _d, (_r, _c) in enumerate(OFFSETS):
     _CODE_OF_OFFSET[_r + 2, _c + 2] = _d
+
+
+@contextlib.contextmanager
+def _plain_pages():
+    """Allocate without numpy's transparent-hugepage advice (madvise) meanwhile.
+
+    The solver's large arrays are touched once and then accessed at random; measured on
+    the benchmark machine (docs/benchmarks-route.md), huge-page faults with the kernel's
+    defrag=madvise (direct compaction) made first touch up to ~10× slower and the whole
+    job ~40 % slower.  The advice is restored afterwards (it only affects performance)."""
+    setter = getattr(np.core.multiarray, "_set_madvise_hugepage", None)
+    if setter is None:
+        yield
+        return
+    previous = setter(False)
+    try:
+        yield
+    finally:
+        setter(previous)
+
+
+def _plain_pages_call(func):
+    @functools.wraps(func)
+    def wrapper(*args, **kwargs):
+        with _plain_pages():
+            return func(*args, **kwargs)
+    return wrapper
 
 
 def numba_available() -> bool:
@@ -224,6 +253,7 @@ class RouteSurface:
     _bounds: Optional[Tuple[float, float]] = field(default=None, repr=False)
 
 
+@_plain_pages_call
 def prepare_surface(
     dem,
     resistance_kn,
@@ -260,7 +290,7 @@ def prepare_surface(
     if not (dx > 0 and dy > 0):
         raise ValueError(f"cell sizes must be positive, got {cellsize!r}")
     if disadvantage is None:
-        k = np.ones_like(z)
+        k = None
     else:
         k = np.array(disadvantage, dtype=float, copy=True)
         if k.shape != z.shape:
@@ -268,17 +298,23 @@ def prepare_surface(
         k[np.isnan(k)] = 1.0
         if np.any(k < 0):
             raise ValueError("coefficient of disadvantage must be >= 0")
+    dem_nodata = ~np.isfinite(z)
     res_nogo = ~np.isfinite(fb)
-    blocked = ~np.isfinite(z) | res_nogo | ~np.isfinite(k)
+    blocked = dem_nodata | res_nogo
     fb = np.where(res_nogo, 0.0, fb)
-    k = np.where(np.isfinite(k), k, 1.0)
+    if k is None:
+        k = np.ones_like(z)
+    else:
+        forbidden = ~np.isfinite(k)
+        blocked |= forbidden
+        k[forbidden] = 1.0
     gx, gy = terrain_gradient(z, dx, dy)
     w = float(weight_kn)
     f_min = params.paved_road_rolling * w if f_min_kn is None else float(f_min_kn)
     if not f_min > 0:
         raise ValueError("F_min must be positive (no move may be free)")
     surf = RouteSurface(
-        dem=np.where(np.isfinite(z), z, 0.0),
+        dem=np.where(dem_nodata, 0.0, z),
         resistance_kn=np.ascontiguousarray(fb),
         disadvantage=np.ascontiguousarray(k),
         blocked=np.ascontiguousarray(blocked),
@@ -296,7 +332,7 @@ def prepare_surface(
         params=params,
     )
     surf._res_nogo = res_nogo
-    surf._dem_nodata = ~np.isfinite(z)
+    surf._dem_nodata = dem_nodata
     return surf
 
 
@@ -612,6 +648,7 @@ def _accumulate_scipy(s: RouteSurface, src, reverse, limit):
     return dist.reshape(nr, nc), back.reshape(nr, nc), int(np.isfinite(dist).sum())
 
 
+@_plain_pages_call
 def accumulate(
     surface: RouteSurface,
     sources: Sequence[Tuple[int, int]],
