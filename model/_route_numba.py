@@ -348,7 +348,7 @@ def _dinitz(nrows, ncols, sources, reverse, targets, limit, cost, back, w, offs,
     costs at least kΔ + w_min > (k+1)Δ.  So the cells of a bucket are settled in any
     order (LIFO), a relaxation lands in a later bucket, and a settled cell is never
     improved again (so no "settled" flag is needed: relaxing it fails ``nc < cost[v]``).
-    ``nbuckets`` ≥ ceil(w_max·inv_delta) + 2 buckets form a circular array of intrusive
+    ``nbuckets`` ≥ ceil(w_max·inv_delta) + 2 buckets (a power of two) form a circular array of intrusive
     doubly linked lists over the cells (``nxt``, ``prv``: int32 arrays of N cells, ``prv``
     filled with −2 = "in no list"): O(1) insert, decrease-key and pop.
 
@@ -371,6 +371,7 @@ def _dinitz(nrows, ncols, sources, reverse, targets, limit, cost, back, w, offs,
             is_target[t] = 1
             remaining += 1
     head = np.full(nbuckets, -1, np.int32)
+    mask = np.int64(nbuckets - 1)
     queued = 0
     for s in sources:
         if prv[s] == -2 and cost[s] != 0.0:
@@ -387,7 +388,7 @@ def _dinitz(nrows, ncols, sources, reverse, targets, limit, cost, back, w, offs,
     top = limit * inv_delta + 2.0  # no later bucket holds a cost ≤ limit
     settled = 0
     while queued > 0:
-        hb = cur % nbuckets
+        hb = cur & mask
         u = head[hb]
         if u < 0:
             cur += 1
@@ -438,7 +439,7 @@ def _dinitz(nrows, ncols, sources, reverse, targets, limit, cost, back, w, offs,
                     if p >= 0:
                         nxt[p] = q
                     else:
-                        head[kb % nbuckets] = q
+                        head[kb & mask] = q
                     if q >= 0:
                         prv[q] = p
                 else:
@@ -448,7 +449,7 @@ def _dinitz(nrows, ncols, sources, reverse, targets, limit, cost, back, w, offs,
                 kb = np.int64(nc * inv_delta)
                 if kb < cur:
                     kb = cur
-                hb2 = kb % nbuckets
+                hb2 = kb & mask
                 q = head[hb2]
                 nxt[v] = q
                 prv[v] = -1

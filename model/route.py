@@ -534,7 +534,7 @@ def _accumulate_table(s: RouteSurface, src, reverse, targets, limit):
     if not np.isfinite(w_min):  # no finite move at all
         w_min = w_max = 1.0
     delta = w_min * (1.0 - DINITZ_MARGIN)
-    nbuckets = int(np.ceil(w_max / delta)) + 2
+    nbuckets = 1 << int(np.ceil(w_max / delta) + 2).bit_length()  # a power of two ≥ ⌈w_max/Δ⌉ + 2
     dummy = np.zeros(1)
     if nbuckets <= DINITZ_MAX_BUCKETS:
         nxt = np.empty(n, dtype=np.int32)
