@@ -1,8 +1,10 @@
-"""Optional numba kernel of the route solver (model/route.py): Dijkstra on the implicit grid.
+"""Optional numba kernels of the route solver (model/route.py): shortest paths on the implicit grid.
 
-No graph is built: the cost of a move a→b is evaluated on the fly, once per directed
-edge, with exactly the formulas of :func:`model.route.evaluate_moves` (docs/model-route.md);
-the priority queue is a radix heap over the keys' bit patterns (exact, monotone).
+No graph is built.  Move costs follow exactly the formulas of
+:func:`model.route.evaluate_moves` (docs/model-route.md): either all of them first, in
+parallel, into a row-major table (:func:`_precompute_rowmajor`) searched with Dinitz's
+bucket algorithm (:func:`_dinitz`), or on the fly once per directed edge in a radix-heap
+Dijkstra (:func:`_dijkstra`; exact, monotone; also the fallback over the table).
 
 Import guarded: when numba is missing :data:`AVAILABLE` is False and the package falls
 back to the scipy engine.  ``cache=True`` keeps the compiled kernel next to this file
@@ -528,4 +530,4 @@ def trace_grid(start, reverse, back, offs, ncols, max_steps):
 
 def jit_is_compiled() -> bool:
     """True once the kernel has a compiled specialisation (loaded from cache or built)."""
-    return AVAILABLE and bool(_dijkstra.signatures)
+    return AVAILABLE and bool(_dinitz.signatures or _dijkstra.signatures)
