@@ -310,7 +310,8 @@ def _precompute_rowmajor(nrows, ncols, reverse, w, wmin_row, wmax_row, z, gx, gy
     largest finite entry (``wmin_row``, ``wmax_row``; inf / 0 when the row has none), for
     the bucket width of :func:`_dinitz`."""
     ndir = offs.shape[0]
-    for r in numba.prange(nrows):
+    for rr in numba.prange(nrows):
+        r = np.int64(rr)  # the prange index may be unsigned (unsigned | signed would be float)
         lo = np.inf
         hi = 0.0
         for c in range(ncols):
@@ -324,20 +325,21 @@ def _precompute_rowmajor(nrows, ncols, reverse, w, wmin_row, wmax_row, z, gx, gy
                     cv = c + offs[d, 1]
                 if rv < 0 or rv >= nrows or cv < 0 or cv >= ncols:
                     x = np.inf
-                elif reverse:
-                    x = _edge_cost(rv, cv, rv * ncols + cv, u, d, 0, ncols, z, gx, gy, fbi, dis,
-                                   has_dis, cross, geom, scal)
                 else:
-                    x = _edge_cost(r, c, u, rv * ncols + cv, d, 0, ncols, z, gx, gy, fbi, dis,
-                                   has_dis, cross, geom, scal)
+                    v = rv * ncols + cv
+                    if reverse:  # the move v → u
+                        ra, ca, a, b = rv, cv, v, u
+                    else:  # the move u → v
+                        ra, ca, a, b = r, c, u, v
+                    x = _edge_cost_inline(ra, ca, a, b, d, 0, ncols, z, gx, gy, fbi, dis, has_dis, cross, geom, scal)
                 w[u, d] = x
                 if x < np.inf:
                     if x > hi:
                         hi = x
                     if 0.0 < x < lo:
                         lo = x
-        wmin_row[r] = lo
-        wmax_row[r] = hi
+        wmin_row[rr] = lo
+        wmax_row[rr] = hi
 
 
 def _dinitz(nrows, ncols, sources, reverse, targets, limit, cost, back, w, offs, inv_delta, nbuckets, nxt, prv):
@@ -488,9 +490,12 @@ def _trace(start, reverse, back, offs, ncols, max_steps):
 if AVAILABLE:
     # inlined into the kernels at numba-IR level: a call per move would pass (and count
     # references of) a dozen arrays
-    _tid = _jit(_tid, inline="always")
-    _cell = _jit(_cell, inline="always")
-    _edge_cost = _jit(_edge_cost, inline="always")
+    _tid = _jit(_tid)
+    _cell = _jit(_cell)
+    # the table fill calls an IR-inlined copy (≈2× faster: no per-call passing and reference
+    # counting of a dozen arrays); inlining everywhere would cost ~20 s of compile time
+    _edge_cost_inline = _jit(_edge_cost, inline="always")
+    _edge_cost = _jit(_edge_cost)
     _bitlen = _jit(_bitlen)
     _grow_pool = _jit(_grow_pool)
     _dijkstra = _jit(_dijkstra)
