@@ -6,15 +6,20 @@ Everything common lives here (see also :mod:`.machine_params` and :mod:`.raster_
 
 from __future__ import annotations
 
+import contextlib
 import os
-from typing import Callable, Dict, List, Optional
+import shutil
+import tempfile
+from typing import Callable, Dict, Iterator, List, Optional
 
 from qgis.core import (
     QgsProcessingAlgorithm,
     QgsProcessingContext,
     QgsProcessingException,
     QgsProcessingLayerPostProcessorInterface,
+    QgsProcessingParameterDefinition,
     QgsProcessingParameterNumber,
+    QgsProcessingUtils,
     QgsRasterLayer,
     QgsVectorLayer,
 )
@@ -106,6 +111,16 @@ class TerrainMobilityAlgorithm(QgsProcessingAlgorithm):
                 parameter.setMetadata(meta)
         return super().addParameter(parameter, createOutput)
 
+    def add_parameter(self, parameter, advanced: bool = False):
+        """:meth:`addParameter`, flagged advanced (under «Advanced parameters») when ``advanced``."""
+        if advanced:
+            parameter.setFlags(parameter.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
+        return self.addParameter(parameter)
+
+    def supportedOutputRasterLayerExtensions(self):  # noqa: N802
+        # every raster output is a GeoTIFF written by raster_io
+        return ["tif"]
+
     # --- checks ----------------------------------------------------------------
     def check_parameters(self, parameters, context) -> List[str]:
         """Problems found before running (override); each names the parameter and range."""
@@ -123,6 +138,12 @@ class TerrainMobilityAlgorithm(QgsProcessingAlgorithm):
             return False, "\n".join(problems)
         return True, ""
 
+    def fail_on_problems(self, parameters, context) -> None:
+        """Fail with every problem of :meth:`check_parameters` (start of ``processAlgorithm``)."""
+        problems = self.check_parameters(parameters, context)
+        if problems:
+            self.fail("\n".join(problems))
+
     @staticmethod
     def fail(message: str):
         """Raise the error a forester sees (already translated text)."""
@@ -133,6 +154,24 @@ class TerrainMobilityAlgorithm(QgsProcessingAlgorithm):
         """True when an optional parameter was given a value (not None / empty)."""
         value = parameters.get(name)
         return value is not None and value != "" and not (isinstance(value, float) and value != value)
+
+    def raster_source(self, parameters, name: str, context) -> str:
+        """The file path of a GDAL raster parameter; fails naming the parameter otherwise."""
+        layer = self.parameterAsRasterLayer(parameters, name, context)
+        if layer is None or not layer.isValid():
+            self.fail(tr("{0}: the raster layer could not be read.").format(name))
+        if layer.providerType() != "gdal":
+            self.fail(tr("{0}: only file rasters (GDAL) are supported, not '{1}'.").format(name, layer.providerType()))
+        return layer.source()
+
+    @contextlib.contextmanager
+    def temporary_folder(self) -> Iterator[str]:
+        """A folder ``<ALG_ID>_…`` in the Processing temporary folder, removed when the block ends."""
+        path = tempfile.mkdtemp(prefix=f"{self.ALG_ID}_", dir=QgsProcessingUtils.tempFolder())
+        try:
+            yield path
+        finally:
+            shutil.rmtree(path, ignore_errors=True)
 
     def require_projected(self, layer, what: str = "DEM"):
         """Refuse a geographic CRS: cell sizes must be metres."""
@@ -173,6 +212,14 @@ class TerrainMobilityAlgorithm(QgsProcessingAlgorithm):
             _POST_PROCESSORS.append(post)
             details.setPostProcessor(post)
         context.addLayerToLoadOnCompletion(path, details)
+
+    @staticmethod
+    def style_sink_on_completion(context: QgsProcessingContext, dest: Optional[str], style: Callable):
+        """Style a feature sink that Processing loads when the run ends (harmless in qgis_process)."""
+        if dest and context.willLoadLayerOnCompletion(dest):
+            post = _StylePostProcessor(style)
+            _POST_PROCESSORS.append(post)
+            context.layerToLoadOnCompletionDetails(dest).setPostProcessor(post)
 
 
 _POST_PROCESSORS: List[QgsProcessingLayerPostProcessorInterface] = []

@@ -11,14 +11,11 @@ from __future__ import annotations
 import csv
 import html
 import os
-import shutil
-import tempfile
 
 import numpy as np
 from qgis.core import (
     NULL,
     QgsProcessing,
-    QgsProcessingParameterDefinition,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterField,
     QgsProcessingParameterFileDestination,
@@ -26,7 +23,6 @@ from qgis.core import (
     QgsProcessingParameterRasterDestination,
     QgsProcessingParameterRasterLayer,
     QgsProcessingParameterString,
-    QgsProcessingUtils,
 )
 from qgis.PyQt.QtCore import QDate, QDateTime
 
@@ -47,7 +43,6 @@ from . import styling
 from .base import TerrainMobilityAlgorithm
 from .soil_params import (
     add_soil_parameters,
-    raster_source,
     soil_codes_on_grid,
     soil_grid,
     soil_problems,
@@ -136,16 +131,8 @@ class FrostDepthAlgorithm(TerrainMobilityAlgorithm):
             "(e.g. the DEM of the cost surface) or at CELL_SIZE over the polygons.</p>"
         )
 
-    def supportedOutputRasterLayerExtensions(self):  # noqa: N802
-        return ["tif"]
-
     def initAlgorithm(self, config=None):  # noqa: N802
-        adv = QgsProcessingParameterDefinition.FlagAdvanced
-
-        def add(p, advanced=False):
-            if advanced:
-                p.setFlags(p.flags() | adv)
-            self.addParameter(p)
+        add = self.add_parameter
 
         add_soil_parameters(self)
         add(QgsProcessingParameterRasterLayer(GRID, tr("Grid raster for soil polygons (e.g. the DEM)"),
@@ -256,9 +243,7 @@ class FrostDepthAlgorithm(TerrainMobilityAlgorithm):
 
     # --------------------------------------------------------------------- run
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
-        problems = self.check_parameters(parameters, context)
-        if problems:
-            self.fail("\n".join(problems))
+        self.fail_on_problems(parameters, context)
         soils = soil_table_from_parameters(self, parameters, context)
         series = None
         day = None
@@ -282,11 +267,8 @@ class FrostDepthAlgorithm(TerrainMobilityAlgorithm):
         snow_const = self.parameterAsDouble(parameters, SNOW_DEPTH_M, context) if self.is_set(
             parameters, SNOW_DEPTH_M) else 0.0
 
-        workdir = tempfile.mkdtemp(prefix="frostdepth_", dir=QgsProcessingUtils.tempFolder())
-        try:
+        with self.temporary_folder() as workdir:
             return self._run(parameters, context, feedback, soils, series, day, weather, snow_const, workdir)
-        finally:
-            shutil.rmtree(workdir, ignore_errors=True)
 
     def _run(self, parameters, context, feedback, soils, series, day, weather, snow_const, workdir):
         cell = self.parameterAsDouble(parameters, CELL_SIZE, context) if self.is_set(parameters, CELL_SIZE) else 10.0
@@ -296,10 +278,10 @@ class FrostDepthAlgorithm(TerrainMobilityAlgorithm):
         inputs = {"soil": soil_codes_on_grid(self, parameters, context, grid, workdir)}
         try:
             if self.is_set(parameters, COLD_CONTENT_RASTER):
-                inputs["cold"] = rio.align_raster(raster_source(self, parameters, COLD_CONTENT_RASTER, context),
+                inputs["cold"] = rio.align_raster(self.raster_source(parameters, COLD_CONTENT_RASTER, context),
                                                   grid, "bilinear", workdir=workdir)
             if self.is_set(parameters, SNOW_DEPTH_RASTER):
-                inputs["snow"] = rio.align_raster(raster_source(self, parameters, SNOW_DEPTH_RASTER, context),
+                inputs["snow"] = rio.align_raster(self.raster_source(parameters, SNOW_DEPTH_RASTER, context),
                                                   grid, "bilinear", workdir=workdir)
         except rio.RasterIOError as exc:
             self.fail(str(exc))

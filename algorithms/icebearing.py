@@ -118,9 +118,7 @@ class IceBearingAlgorithm(TerrainMobilityAlgorithm):
         return problems
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
-        problems = self.check_parameters(parameters, context)
-        if problems:
-            self.fail("\n".join(problems))
+        self.fail_on_problems(parameters, context)
         machine = machine_from_parameters(self, parameters, context)
         source = self.parameterAsSource(parameters, WATER, context)
         if source is None:
