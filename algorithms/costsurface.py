@@ -9,54 +9,48 @@ Thin Processing glue: parse parameters → align every input to the DEM grid wit
 from __future__ import annotations
 
 import math
-import shutil
-import tempfile
 
 import numpy as np
-from osgeo import ogr, osr
 from qgis.core import (
     NULL,
-    QgsCoordinateReferenceSystem,
     QgsExpression,
     QgsExpressionContext,
     QgsExpressionContextScope,
     QgsExpressionContextUtils,
     QgsFeature,
-    QgsFeatureRequest,
     QgsField,
     QgsFields,
     QgsProcessing,
     QgsProcessingParameterBoolean,
-    QgsProcessingParameterDefinition,
     QgsProcessingParameterEnum,
     QgsProcessingParameterExpression,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterField,
-    QgsProcessingParameterFile,
     QgsProcessingParameterNumber,
     QgsProcessingParameterRasterDestination,
     QgsProcessingParameterRasterLayer,
-    QgsProcessingUtils,
 )
 from qgis.PyQt.QtCore import QVariant
 
 from ..i18n_support import tr
 from ..model import reasons
 from ..model.machine import machine_summary
-from ..model.soil import SoilTableError, load_soil_table
 from ..model.terrain import CellConditions, horizontal_resistance
 from . import raster_io as rio
 from . import styling
 from .base import TerrainMobilityAlgorithm
 from .help_text import reason_legend
 from .machine_params import add_machine_parameters, machine_from_parameters, machine_help, machine_problems
+from .soil_params import (
+    add_soil_parameters,
+    soil_codes_on_grid,
+    soil_problems,
+    soil_table_from_parameters,
+)
+from .vector_io import vector_source, write_value_polygons
 
 DEM = "DEM"
 REPROJECT_DEM = "REPROJECT_DEM"
-SOIL = "SOIL"
-SOIL_VECTOR = "SOIL_VECTOR"
-SOIL_FIELD = "SOIL_FIELD"
-SOIL_TABLE = "SOIL_TABLE"
 MOISTURE_PCT = "MOISTURE_PCT"
 MOISTURE_RASTER = "MOISTURE_RASTER"
 SNOW_DEPTH_M = "SNOW_DEPTH_M"
@@ -166,28 +160,13 @@ class CostSurfaceAlgorithm(TerrainMobilityAlgorithm):
             "no-go above the ground clearance (§3.1.2); lake ice follows table 3.7 (§3.2.6).</p>"
         ) + reason_legend() + machine_help()
 
-    def supportedOutputRasterLayerExtensions(self):  # noqa: N802
-        return ["tif"]
-
     # ------------------------------------------------------------------ parameters
     def initAlgorithm(self, config=None):  # noqa: N802
-        adv = QgsProcessingParameterDefinition.FlagAdvanced
-
-        def add(p, advanced=False):
-            if advanced:
-                p.setFlags(p.flags() | adv)
-            self.addParameter(p)
-
+        add = self.add_parameter
         add(QgsProcessingParameterRasterLayer(DEM, tr("DEM (metres, projected CRS): defines the grid")))
         add(QgsProcessingParameterBoolean(REPROJECT_DEM, tr("Reproject a geographic DEM to UTM"),
                                           defaultValue=False), True)
-        add(QgsProcessingParameterRasterLayer(SOIL, tr("Soil code raster"), optional=True))
-        add(QgsProcessingParameterFeatureSource(SOIL_VECTOR, tr("Soil polygons (instead of the raster)"),
-                                                [QgsProcessing.TypeVectorPolygon], optional=True))
-        add(QgsProcessingParameterField(SOIL_FIELD, tr("Soil code field"), parentLayerParameterName=SOIL_VECTOR,
-                                        type=QgsProcessingParameterField.Numeric, optional=True))
-        add(QgsProcessingParameterFile(SOIL_TABLE, tr("Soil table (CSV, soils.csv format; default: shipped)"),
-                                       extension="csv", optional=True))
+        add_soil_parameters(self)
         for _name, const, raster, label, unit, lo, hi, default in CONDITIONS:
             add(QgsProcessingParameterNumber(const, f"{tr(label)} [{unit}]", QgsProcessingParameterNumber.Double,
                                              defaultValue=default, optional=True, minValue=lo, maxValue=hi),
@@ -237,12 +216,7 @@ class CostSurfaceAlgorithm(TerrainMobilityAlgorithm):
     # -------------------------------------------------------------------- checks
     def check_parameters(self, parameters, context):
         problems = list(machine_problems(self, parameters, context))
-        has_soil_raster = self.is_set(parameters, SOIL)
-        has_soil_vector = self.is_set(parameters, SOIL_VECTOR)
-        if has_soil_raster == has_soil_vector:
-            problems.append(tr("Give exactly one soil input: SOIL (raster) or SOIL_VECTOR (polygons)."))
-        if has_soil_vector and not self.is_set(parameters, SOIL_FIELD):
-            problems.append(tr("SOIL_FIELD: choose the numeric soil code field of SOIL_VECTOR."))
+        problems += soil_problems(self, parameters, context)
         for _name, const, _raster, label, unit, lo, hi, _default in CONDITIONS:
             if self.is_set(parameters, const):
                 v = self.parameterAsDouble(parameters, const, context)
@@ -257,36 +231,16 @@ class CostSurfaceAlgorithm(TerrainMobilityAlgorithm):
 
     # ------------------------------------------------------------------- running
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
-        problems = self.check_parameters(parameters, context)
-        if problems:
-            self.fail("\n".join(problems))
+        self.fail_on_problems(parameters, context)
         machine = machine_from_parameters(self, parameters, context)
-        table_path = self.parameterAsFile(parameters, SOIL_TABLE, context) if self.is_set(
-            parameters, SOIL_TABLE) else None
-        try:
-            soils = load_soil_table(table_path or None)
-        except SoilTableError as exc:
-            self.fail(tr("SOIL_TABLE: {0}").format(str(exc)))
-
-        workdir = tempfile.mkdtemp(prefix="costsurface_", dir=QgsProcessingUtils.tempFolder())
-        try:
+        soils = soil_table_from_parameters(self, parameters, context)
+        with self.temporary_folder() as workdir:
             return self._run(parameters, context, feedback, machine, soils, workdir)
-        finally:
-            shutil.rmtree(workdir, ignore_errors=True)
-
-    def _raster_source(self, parameters, name, context) -> str:
-        layer = self.parameterAsRasterLayer(parameters, name, context)
-        if layer is None or not layer.isValid():
-            self.fail(tr("{0}: the raster layer could not be read.").format(name))
-        if layer.providerType() != "gdal":
-            self.fail(tr("{0}: only file rasters (GDAL) are supported, not '{1}'.").format(
-                name, layer.providerType()))
-        return layer.source()
 
     def _run(self, parameters, context, feedback, machine, soils, workdir):
         # --- the grid -----------------------------------------------------------
         dem_layer = self.parameterAsRasterLayer(parameters, DEM, context)
-        dem_path = self._raster_source(parameters, DEM, context)
+        dem_path = self.raster_source(parameters, DEM, context)
         reproject = self.parameterAsBoolean(parameters, REPROJECT_DEM, context)
         if dem_layer.crs().isGeographic() and reproject:
             feedback.pushInfo(tr("Reprojecting the geographic DEM to UTM (bilinear)…"))
@@ -304,17 +258,13 @@ class CostSurfaceAlgorithm(TerrainMobilityAlgorithm):
         inputs = {"dem": dem_path}
         try:
             inputs["dem"] = rio.align_raster(dem_path, grid, "bilinear", workdir=workdir)
-            if self.is_set(parameters, SOIL):
-                inputs["soil"] = rio.align_raster(self._raster_source(parameters, SOIL, context), grid, "nearest",
-                                                  workdir=workdir)
-            else:
-                inputs["soil"] = self._rasterize_soil(parameters, context, grid, workdir)
+            inputs["soil"] = soil_codes_on_grid(self, parameters, context, grid, workdir)
             feedback.setProgress(3)
             constants = {}
             ranges, range_sources = {}, {}
             for name, const, raster, label, unit, lo, hi, default in CONDITIONS:
                 if self.is_set(parameters, raster):
-                    src = self._raster_source(parameters, raster, context)
+                    src = self.raster_source(parameters, raster, context)
                     inputs[name] = rio.align_raster(src, grid, "bilinear", workdir=workdir)
                     if inputs[name] == str(src) and lo <= 0.0 <= hi:
                         # already on the grid: its cells are the blocks' cells, checked there (no extra pass)
@@ -422,80 +372,16 @@ class CostSurfaceAlgorithm(TerrainMobilityAlgorithm):
             self.fail(tr("{0}: {1} must be between {2} and {3} {4}; the raster has values from {5:g} to {6:g} "
                          "(set those cells to nodata or fix them).").format(name, label, lo, hi, unit, vmin, vmax))
 
-    def _source(self, parameters, name, context):
-        source = self.parameterAsSource(parameters, name, context)
-        if source is None:
-            self.fail(tr("{0}: the vector layer could not be read.").format(name))
-        if source.featureCount() == 0:
-            self.fail(tr("{0}: the vector layer has no features.").format(name))
-        return source
-
     def _write_polygons(self, parameters, name, context, workdir, value_of, source=None, order=False,
                         problems=None, problem_message="{0}"):
-        """Copy polygons of ``name`` with a numeric ``value`` = value_of(feature) (None: skip) to a GPKG.
-
-        ``value_of`` may append to ``problems``; if it did, fail with ``problem_message``."""
-        source = source or self._source(parameters, name, context)
-        crs = source.sourceCrs()
-        if not crs.isValid():
-            self.fail(tr("{0}: the vector layer has no valid CRS.").format(name))
-        rows = []
-        for f in source.getFeatures(QgsFeatureRequest()):
-            if not f.hasGeometry():
-                continue
-            value = value_of(f)
-            if value is None:
-                continue
-            rows.append((float(value), f.geometry().asWkb()))
-        if problems:
-            self.fail(problem_message.format("; ".join(str(p) for p in problems[:10])))
-        if not rows:
-            self.fail(tr("{0}: no polygon with a usable value.").format(name))
-        if order:
-            rows.sort(key=lambda r: r[0])  # burnt in order: the largest value wins where polygons overlap
-        path = rio.temp_path(name.lower(), ".gpkg", workdir)
-        drv = ogr.GetDriverByName("GPKG")
-        ds = drv.CreateDataSource(path)
-        srs = osr.SpatialReference()
-        srs.ImportFromWkt(crs.toWkt(QgsCoordinateReferenceSystem.WKT_PREFERRED_GDAL))
-        lyr = ds.CreateLayer("polygons", srs, ogr.wkbUnknown)
-        lyr.CreateField(ogr.FieldDefn("value", ogr.OFTReal))
-        defn = lyr.GetLayerDefn()
-        lyr.StartTransaction()
-        for value, wkb in rows:
-            feat = ogr.Feature(defn)
-            feat.SetGeometry(ogr.CreateGeometryFromWkb(bytes(wkb)))
-            feat.SetField("value", value)
-            lyr.CreateFeature(feat)
-        lyr.CommitTransaction()
-        ds = None
-        return path
-
-    def _rasterize_soil(self, parameters, context, grid, workdir):
-        source = self._source(parameters, SOIL_VECTOR, context)
-        field = self.parameterAsString(parameters, SOIL_FIELD, context)
-        idx = source.fields().lookupField(field)
-        if idx < 0:
-            self.fail(tr("SOIL_FIELD: SOIL_VECTOR has no field '{0}'.").format(field))
-        bad = []
-
-        def code(f):
-            v = f.attribute(idx)
-            if v is None or v == NULL:
-                return None  # no soil here: NODATA
-            try:
-                return float(v)
-            except (TypeError, ValueError):
-                bad.append(v)
-                return None
-
-        path = self._write_polygons(parameters, SOIL_VECTOR, context, workdir, code, source=source, problems=bad,
-                                    problem_message=tr("SOIL_FIELD: non-numeric soil codes: {0}"))
-        return rio.rasterize_polygons(path, grid, field="value", init=FLOAT_NODATA, nodata=FLOAT_NODATA,
-                                      dtype="float32", workdir=workdir)
+        """Copy polygons of ``name`` with a numeric ``value`` = value_of(feature) (None: skip) to a GPKG
+        (:func:`.vector_io.write_value_polygons`)."""
+        source = source or vector_source(self, parameters, name, context)
+        return write_value_polygons(self, source, name, workdir, value_of, order=order, problems=problems,
+                                    problem_message=problem_message)
 
     def _write_disadvantage(self, parameters, context, workdir, feedback):
-        source = self._source(parameters, DISADVANTAGE, context)
+        source = vector_source(self, parameters, DISADVANTAGE, context)
         text = self.parameterAsExpression(parameters, DISADVANTAGE_FIELD, context) if self.is_set(
             parameters, DISADVANTAGE_FIELD) else ""
         hour = self.parameterAsDouble(parameters, HOUR, context)
@@ -551,7 +437,7 @@ class CostSurfaceAlgorithm(TerrainMobilityAlgorithm):
                                "(empty = forbidden): {0}"))
 
     def _write_clearance(self, parameters, context, workdir, machine, feedback):
-        source = self._source(parameters, CLEARANCE, context)
+        source = vector_source(self, parameters, CLEARANCE, context)
         idx = {}
         for pname in (CLEARANCE_WIDTH_FIELD, CLEARANCE_HEIGHT_FIELD):
             if self.is_set(parameters, pname):

@@ -20,11 +20,9 @@ from __future__ import annotations
 import math
 from typing import List, Optional
 
-from osgeo import ogr, osr
 from qgis.core import (
     NULL,
     QgsCoordinateReferenceSystem,
-    QgsFeatureRequest,
     QgsProcessing,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterField,
@@ -35,6 +33,7 @@ from qgis.core import (
 from ..i18n_support import tr
 from ..model.soil import SoilTable, SoilTableError, load_soil_table
 from . import raster_io as rio
+from .vector_io import vector_source, write_value_polygons
 
 SOIL = "SOIL"
 SOIL_VECTOR = "SOIL_VECTOR"
@@ -82,16 +81,6 @@ def soil_table_from_parameters(alg, parameters, context) -> SoilTable:
         alg.fail(tr("SOIL_TABLE: {0}").format(str(exc)))
 
 
-def raster_source(alg, parameters, name, context) -> str:
-    """The file path of a GDAL raster parameter; fails naming the parameter otherwise."""
-    layer = alg.parameterAsRasterLayer(parameters, name, context)
-    if layer is None or not layer.isValid():
-        alg.fail(tr("{0}: the raster layer could not be read.").format(name))
-    if layer.providerType() != "gdal":
-        alg.fail(tr("{0}: only file rasters (GDAL) are supported, not '{1}'.").format(name, layer.providerType()))
-    return layer.source()
-
-
 def soil_grid(alg, parameters, context, grid_raster: Optional[str] = None, cell_size: float = 10.0) -> rio.GridSpec:
     """The grid of an algorithm without a DEM.
 
@@ -102,13 +91,13 @@ def soil_grid(alg, parameters, context, grid_raster: Optional[str] = None, cell_
     if alg.is_set(parameters, SOIL):
         alg.require_projected(alg.parameterAsRasterLayer(parameters, SOIL, context), SOIL)
         try:
-            return rio.grid_from_raster(raster_source(alg, parameters, SOIL, context))
+            return rio.grid_from_raster(alg.raster_source(parameters, SOIL, context))
         except rio.RasterIOError as exc:
             alg.fail(tr("SOIL: {0}").format(str(exc)))
     if grid_raster and alg.is_set(parameters, grid_raster):
         alg.require_projected(alg.parameterAsRasterLayer(parameters, grid_raster, context), grid_raster)
         try:
-            return rio.grid_from_raster(raster_source(alg, parameters, grid_raster, context))
+            return rio.grid_from_raster(alg.raster_source(parameters, grid_raster, context))
         except rio.RasterIOError as exc:
             alg.fail(tr("{0}: {1}").format(grid_raster, str(exc)))
     source = alg.parameterAsSource(parameters, SOIL_VECTOR, context)
@@ -142,7 +131,7 @@ def soil_codes_on_grid(alg, parameters, context, grid: rio.GridSpec, workdir: st
     """
     try:
         if alg.is_set(parameters, SOIL):
-            return rio.align_raster(raster_source(alg, parameters, SOIL, context), grid, "nearest", workdir=workdir)
+            return rio.align_raster(alg.raster_source(parameters, SOIL, context), grid, "nearest", workdir=workdir)
         path = _write_soil_polygons(alg, parameters, context, workdir)
         return rio.rasterize_polygons(path, grid, field="value", init=SOIL_NODATA, nodata=SOIL_NODATA,
                                       dtype="float32", workdir=workdir)
@@ -151,42 +140,23 @@ def soil_codes_on_grid(alg, parameters, context, grid: rio.GridSpec, workdir: st
 
 
 def _write_soil_polygons(alg, parameters, context, workdir) -> str:
-    source = alg.parameterAsSource(parameters, SOIL_VECTOR, context)
-    if source is None:
-        alg.fail(tr("SOIL_VECTOR: the vector layer could not be read."))
+    source = vector_source(alg, parameters, SOIL_VECTOR, context)
     field = alg.parameterAsString(parameters, SOIL_FIELD, context)
     idx = source.fields().lookupField(field)
     if idx < 0:
         alg.fail(tr("SOIL_FIELD: SOIL_VECTOR has no field '{0}'.").format(field))
-    crs = source.sourceCrs()
-    rows, bad = [], []
-    for f in source.getFeatures(QgsFeatureRequest()):
-        if not f.hasGeometry():
-            continue
+    bad = []
+
+    def code(f):
         v = f.attribute(idx)
         if v is None or v == NULL:
-            continue
+            return None  # no soil here: nodata
         try:
-            rows.append((float(v), f.geometry().asWkb()))
+            return float(v)
         except (TypeError, ValueError):
-            bad.append(str(v))
-    if bad:
-        alg.fail(tr("SOIL_FIELD: non-numeric soil codes: {0}").format("; ".join(bad[:10])))
-    if not rows:
-        alg.fail(tr("SOIL_VECTOR: no polygon with a soil code."))
-    path = rio.temp_path("soil", ".gpkg", workdir)
-    ds = ogr.GetDriverByName("GPKG").CreateDataSource(path)
-    srs = osr.SpatialReference()
-    srs.ImportFromWkt(crs.toWkt(QgsCoordinateReferenceSystem.WKT_PREFERRED_GDAL))
-    lyr = ds.CreateLayer("polygons", srs, ogr.wkbUnknown)
-    lyr.CreateField(ogr.FieldDefn("value", ogr.OFTReal))
-    defn = lyr.GetLayerDefn()
-    lyr.StartTransaction()
-    for value, wkb in rows:
-        feat = ogr.Feature(defn)
-        feat.SetGeometry(ogr.CreateGeometryFromWkb(bytes(wkb)))
-        feat.SetField("value", value)
-        lyr.CreateFeature(feat)
-    lyr.CommitTransaction()
-    ds = None
-    return path
+            bad.append(v)
+            return None
+
+    return write_value_polygons(alg, source, SOIL_VECTOR, workdir, code, problems=bad,
+                                problem_message=tr("SOIL_FIELD: non-numeric soil codes: {0}"),
+                                empty_message=tr("SOIL_VECTOR: no polygon with a soil code."))
