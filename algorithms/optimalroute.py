@@ -12,8 +12,6 @@ nearest end) and the backlink raster (direction code of the first move toward it
 from __future__ import annotations
 
 import re
-import shutil
-import tempfile
 
 import numpy as np
 from qgis.core import (
@@ -22,19 +20,13 @@ from qgis.core import (
     QgsFeatureSink,
     QgsField,
     QgsFields,
-    QgsGeometry,
-    QgsLineString,
-    QgsPoint,
     QgsProcessing,
     QgsProcessingException,
     QgsProcessingParameterBoolean,
-    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFeatureSource,
-    QgsProcessingParameterNumber,
     QgsProcessingParameterRasterDestination,
     QgsProcessingParameterRasterLayer,
-    QgsProcessingUtils,
     QgsWkbTypes,
 )
 from qgis.PyQt.QtCore import QVariant
@@ -42,30 +34,32 @@ from qgis.PyQt.QtCore import QVariant
 from ..i18n_support import tr
 from ..model import route as mroute
 from ..model.machine import machine_summary
-from ..model.parameters import DEFAULTS
 from . import raster_io as rio
 from . import styling
-from .base import _POST_PROCESSORS, TerrainMobilityAlgorithm, _StylePostProcessor
-from .machine_params import add_machine_parameters, machine_from_parameters, machine_help, machine_problems
-from .standstoroad import cell_centre, cell_of_point, routes_style
+from .base import TerrainMobilityAlgorithm
+from .machine_params import machine_from_parameters, machine_help, machine_problems
+from .route_common import (
+    DISADVANTAGE,
+    ROUTE_STAT_FIELDS,
+    add_grid_parameters,
+    add_move_parameters,
+    add_route_stat_fields,
+    cell_of_point,
+    move_options,
+    read_route_rasters,
+    reprojected,
+    route_line,
+    route_surface,
+    routes_style,
+)
 
-DEM = "DEM"
-RESISTANCE = "RESISTANCE"
 START_POINTS = "START_POINTS"
 END_POINTS = "END_POINTS"
-NEIGHBOURS = "NEIGHBOURS"
-COST = "COST"
-LATERAL_LIMIT_DEG = "LATERAL_LIMIT_DEG"
-DISADVANTAGE = "DISADVANTAGE"
 EVERY_END = "ROUTE_TO_EVERY_END"
 OUTPUT_ROUTES = "OUTPUT_ROUTES"
 OUTPUT_ACCUMULATED = "OUTPUT_ACCUMULATED"
 OUTPUT_BACKLINK = "OUTPUT_BACKLINK"
 
-NEIGHBOUR_OPTIONS = ("8", "16")
-COST_OPTIONS = tuple(mroute.COST_KINDS)
-STAT_FIELDS = ("cost", "length_m", "surface_length_m", "energy_kj", "time_s", "max_slope_deg", "max_lateral_deg",
-               "mean_speed_m_s")
 FLOAT_NODATA = -9999.0
 BACKLINK_NODATA = -1
 
@@ -108,29 +102,13 @@ class OptimalRouteAlgorithm(TerrainMobilityAlgorithm):
             "13 SSW, 14 SSE, 15 ESE; −1 at the ends and where no route).</p>"
         ) + machine_help()
 
-    def supportedOutputRasterLayerExtensions(self):  # noqa: N802
-        return ["tif"]
-
     def initAlgorithm(self, config=None):  # noqa: N802
-        self.addParameter(QgsProcessingParameterRasterLayer(DEM, tr("DEM (metres, projected CRS): defines the grid")))
-        self.addParameter(QgsProcessingParameterRasterLayer(
-            RESISTANCE, tr("Horizontal resistance F_b [kN] (Cost surface output; nodata = no-go)")))
+        add_grid_parameters(self)
         self.addParameter(QgsProcessingParameterFeatureSource(
             START_POINTS, tr("Start points"), [QgsProcessing.TypeVectorPoint]))
         self.addParameter(QgsProcessingParameterFeatureSource(
             END_POINTS, tr("End points"), [QgsProcessing.TypeVectorPoint]))
-        p = QgsProcessingParameterEnum(NEIGHBOURS, tr("Moves: 8 neighbours or 16 (with knight moves)"),
-                                       options=list(NEIGHBOUR_OPTIONS), defaultValue="16")
-        p.setUsesStaticStrings(True)
-        self.addParameter(p)
-        p = QgsProcessingParameterEnum(COST, tr("Cost to minimise: energy (kJ) or time (s)"),
-                                       options=list(COST_OPTIONS), defaultValue="energy")
-        p.setUsesStaticStrings(True)
-        self.addParameter(p)
-        self.addParameter(QgsProcessingParameterNumber(
-            LATERAL_LIMIT_DEG, tr("Lateral inclination limit [°] (§3.1.1)"), QgsProcessingParameterNumber.Double,
-            defaultValue=DEFAULTS.lateral_limit_deg, minValue=0.0, maxValue=90.0))
-        add_machine_parameters(self)
+        add_move_parameters(self)
         self.addParameter(QgsProcessingParameterRasterLayer(
             DISADVANTAGE, tr("Coefficient of disadvantage raster (nodata = forbidden)"), optional=True))
         self.addParameter(QgsProcessingParameterBoolean(
@@ -147,29 +125,9 @@ class OptimalRouteAlgorithm(TerrainMobilityAlgorithm):
 
     # ------------------------------------------------------------------------ running
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
-        problems = self.check_parameters(parameters, context)
-        if problems:
-            self.fail("\n".join(problems))
-        workdir = tempfile.mkdtemp(prefix="optimalroute_", dir=QgsProcessingUtils.tempFolder())
-        try:
+        self.fail_on_problems(parameters, context)
+        with self.temporary_folder() as workdir:
             return self._run(parameters, context, feedback, workdir)
-        finally:
-            shutil.rmtree(workdir, ignore_errors=True)
-
-    def _raster_path(self, parameters, name, context) -> str:
-        layer = self.parameterAsRasterLayer(parameters, name, context)
-        if layer is None or not layer.isValid():
-            self.fail(tr("{0}: the raster layer could not be read.").format(name))
-        if layer.providerType() != "gdal":
-            self.fail(tr("{0}: only file rasters (GDAL) are supported, not '{1}'.").format(name, layer.providerType()))
-        return layer.source()
-
-    def _read_aligned(self, parameters, name, context, grid, workdir):
-        path = self._raster_path(parameters, name, context)
-        try:
-            return rio.read_full(rio.align_raster(path, grid, "nearest", workdir=workdir))
-        except rio.RasterIOError as exc:
-            self.fail(tr("{0}: {1}").format(name, str(exc)))
 
     def _points(self, parameters, name, context, dem_crs, grid, feedback):
         """[(feature id, (row, col) or None, problem)] of a point layer, in the DEM grid."""
@@ -184,10 +142,8 @@ class OptimalRouteAlgorithm(TerrainMobilityAlgorithm):
             if not f.hasGeometry() or f.geometry().isEmpty():
                 out.append((fid, None, tr("{0} {1} has no geometry").format(what, fid)))
                 continue
-            g = QgsGeometry(f.geometry())
-            try:
-                g.transform(ct)
-            except Exception as exc:  # QgsCsException
+            g, exc = reprojected(f.geometry(), ct)
+            if g is None:
                 out.append((fid, None, tr("{0} {1} cannot be reprojected to the DEM CRS: {2}").format(what, fid, exc)))
                 continue
             if g.isMultipart():
@@ -206,38 +162,16 @@ class OptimalRouteAlgorithm(TerrainMobilityAlgorithm):
     def _run(self, parameters, context, feedback, workdir):
         machine = machine_from_parameters(self, parameters, context)
         summary = machine_summary(machine)
-        neighbours = int(self.parameterAsEnumString(parameters, NEIGHBOURS, context) or 16)
-        cost_kind = self.parameterAsEnumString(parameters, COST, context) or "energy"
-        lateral = self.parameterAsDouble(parameters, LATERAL_LIMIT_DEG, context)
+        neighbours, cost_kind, lateral = move_options(self, parameters, context)
         every = self.parameterAsBoolean(parameters, EVERY_END, context)
 
-        dem_layer = self.parameterAsRasterLayer(parameters, DEM, context)
-        self.require_projected(dem_layer, "DEM")
-        dem_path = self._raster_path(parameters, DEM, context)
-        try:
-            grid = rio.grid_from_raster(dem_path)
-            dem, dem_nd = rio.read_full(rio.align_raster(dem_path, grid, "bilinear", workdir=workdir))
-        except rio.RasterIOError as exc:
-            self.fail(tr("DEM: {0}").format(str(exc)))
-        dem_crs = dem_layer.crs()
-        z = np.where(dem_nd, np.nan, dem.astype(float))
-        res, res_nd = self._read_aligned(parameters, RESISTANCE, context, grid, workdir)
-        fb = np.where(res_nd, np.inf, res.astype(float))
-        dis = None
-        if self.is_set(parameters, DISADVANTAGE):
-            d, d_nd = self._read_aligned(parameters, DISADVANTAGE, context, grid, workdir)
-            dis = np.where(d_nd, np.inf, d.astype(float))
+        rasters = read_route_rasters(self, parameters, context, workdir)
+        grid, dem_crs = rasters.grid, rasters.crs
         feedback.pushInfo(tr("Grid: {0} × {1} cells of {2:g} × {3:g} m; W = {4:.1f} kN, P_net = {5:.1f} kW, "
                              "F_min = {6:.2f} kN.").format(grid.xsize, grid.ysize, grid.cell_size_x,
                                                             grid.cell_size_y, summary["W_TOTAL_KN"],
                                                             summary["NET_POWER_KW"], summary["F_MIN_KN"]))
-        try:
-            surface = mroute.prepare_surface(
-                z, fb, (grid.cell_size_x, grid.cell_size_y), weight_kn=summary["W_TOTAL_KN"],
-                net_power_kw=summary["NET_POWER_KW"], max_speed_m_s=machine.max_speed_m_s,
-                neighbours=neighbours, cost=cost_kind, lateral_limit_deg=lateral, disadvantage=dis)
-        except ValueError as exc:
-            self.fail(str(exc))
+        surface = route_surface(self, machine, summary, rasters, neighbours, cost_kind, lateral)
         feedback.setProgress(10)
 
         starts = self._points(parameters, START_POINTS, context, dem_crs, grid, feedback)
@@ -262,8 +196,7 @@ class OptimalRouteAlgorithm(TerrainMobilityAlgorithm):
         fields = QgsFields()
         fields.append(QgsField("start_id", QVariant.LongLong))
         fields.append(QgsField("end_id", QVariant.LongLong))
-        for name in STAT_FIELDS:
-            fields.append(QgsField(name, QVariant.Double))
+        add_route_stat_fields(fields)
         fields.append(QgsField("status", QVariant.String))
         fields.append(QgsField("message", QVariant.String))
         sink, dest = self.parameterAsSink(parameters, OUTPUT_ROUTES, context, fields, QgsWkbTypes.LineString, dem_crs)
@@ -276,15 +209,12 @@ class OptimalRouteAlgorithm(TerrainMobilityAlgorithm):
             f = QgsFeature(fields)
             if r.status == "ok":
                 n_ok += 1
-                pts = [QgsPoint(*cell_centre(rr, cc, grid.geotransform)) for rr, cc in r.path]
-                if len(pts) == 1:
-                    pts.append(QgsPoint(pts[0].x(), pts[0].y()))
-                f.setGeometry(QgsGeometry(QgsLineString(pts)))
-                f.setAttributes([sid, eid] + [float(r.stats[k]) for k in STAT_FIELDS] + ["ok", ""])
+                f.setGeometry(route_line(r.path, grid.geotransform))
+                f.setAttributes([sid, eid] + [float(r.stats[k]) for k in ROUTE_STAT_FIELDS] + ["ok", ""])
             else:
                 msg = self._message(r.message, starts, ends, r, surface)
                 feedback.reportError(msg, fatalError=False)
-                f.setAttributes([sid, eid] + [None] * len(STAT_FIELDS) + ["error", msg])
+                f.setAttributes([sid, eid] + [None] * len(ROUTE_STAT_FIELDS) + ["error", msg])
             sink.addFeature(f, QgsFeatureSink.FastInsert)
         feedback.pushInfo(tr("{0} of {1} routes found.").format(n_ok, len(routes)))
 
@@ -313,10 +243,7 @@ class OptimalRouteAlgorithm(TerrainMobilityAlgorithm):
         self.load_on_completion(context, written[OUTPUT_ACCUMULATED], tr("Accumulated cost to the nearest end"),
                                 OUTPUT_ACCUMULATED, style=styling.pseudocolor_style(rng))
         self.load_on_completion(context, written[OUTPUT_BACKLINK], tr("Backlink (direction code)"), OUTPUT_BACKLINK)
-        if dest and context.willLoadLayerOnCompletion(dest):
-            post = _StylePostProcessor(routes_style)
-            _POST_PROCESSORS.append(post)
-            context.layerToLoadOnCompletionDetails(dest).setPostProcessor(post)
+        self.style_sink_on_completion(context, dest, routes_style)
         return {OUTPUT_ROUTES: dest, OUTPUT_ACCUMULATED: written[OUTPUT_ACCUMULATED],
                 OUTPUT_BACKLINK: written[OUTPUT_BACKLINK]}
 

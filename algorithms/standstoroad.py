@@ -22,12 +22,9 @@ no usable road) stay in OUTPUT_STANDS with ``reachable = no`` and the reason.
 from __future__ import annotations
 
 import math
-import shutil
-import tempfile
-from typing import Dict, List, Optional, Tuple
+from typing import Dict, List, Tuple
 
 import numpy as np
-from osgeo import ogr, osr
 from qgis.core import (
     NULL,
     QgsCoordinateReferenceSystem,
@@ -41,20 +38,16 @@ from qgis.core import (
     QgsField,
     QgsFields,
     QgsGeometry,
-    QgsLineString,
-    QgsPoint,
     QgsPointXY,
     QgsProcessing,
     QgsProcessingException,
     QgsProcessingFeatureSource,
     QgsProcessingOutputNumber,
-    QgsProcessingParameterDefinition,
     QgsProcessingParameterEnum,
     QgsProcessingParameterExpression,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterField,
-    QgsProcessingParameterNumber,
     QgsProcessingParameterRasterLayer,
     QgsProcessingUtils,
     QgsWkbTypes,
@@ -65,25 +58,35 @@ from ..i18n_support import tr
 from ..model import reasons as reason_codes
 from ..model import route as mroute
 from ..model.machine import machine_summary
-from ..model.parameters import DEFAULTS
 from . import raster_io as rio
-from .base import _POST_PROCESSORS, TerrainMobilityAlgorithm, _StylePostProcessor
-from .machine_params import add_machine_parameters, machine_from_parameters, machine_help, machine_problems
+from .base import TerrainMobilityAlgorithm
+from .machine_params import machine_from_parameters, machine_help, machine_problems
+from .route_common import (
+    DISADVANTAGE,
+    ROUTE_STAT_FIELDS,
+    add_grid_parameters,
+    add_move_parameters,
+    add_route_stat_fields,
+    cell_centre,
+    cell_of_point,
+    move_options,
+    read_aligned,
+    read_route_rasters,
+    reprojected,
+    route_line,
+    route_surface,
+    routes_style,
+)
+from .vector_io import write_gpkg
 
 STANDS = "STANDS"
 STAND_ID_FIELD = "STAND_ID_FIELD"
 WEIGHT_FIELD = "WEIGHT_FIELD"
 ROADS = "ROADS"
 ROAD_FILTER = "ROAD_FILTER"
-DEM = "DEM"
-RESISTANCE = "RESISTANCE"
-DISADVANTAGE = "DISADVANTAGE"
 REASON = "REASON"
 VOLUME_RASTER = "VOLUME_RASTER"
 CENTRE = "CENTRE"
-NEIGHBOURS = "NEIGHBOURS"
-COST = "COST"
-LATERAL_LIMIT_DEG = "LATERAL_LIMIT_DEG"
 OUTPUT_ROUTES = "OUTPUT_ROUTES"
 OUTPUT_STANDS = "OUTPUT_STANDS"
 OUTPUT_LANDINGS = "OUTPUT_LANDINGS"
@@ -94,12 +97,6 @@ MEAN_TIME_S = "MEAN_TIME_S"
 WEIGHTED_MEAN_FORWARDING_DISTANCE_M = "WEIGHTED_MEAN_FORWARDING_DISTANCE_M"
 
 CENTRES = ("centroid", "point_on_surface", "volume_weighted")
-NEIGHBOUR_OPTIONS = ("8", "16")
-COST_OPTIONS = tuple(mroute.COST_KINDS)  # energy, time
-
-ROUTE_STAT_FIELDS = ("cost", "length_m", "surface_length_m", "energy_kj", "time_s", "max_slope_deg",
-                     "max_lateral_deg", "mean_speed_m_s")
-"""Route attributes, as OUTPUT_ROUTES of *Optimal route* (after start_id, end_id)."""
 
 STAND_RESULT_FIELDS = (
     ("forwarding_distance_m", QVariant.Double),
@@ -145,21 +142,6 @@ def weighted_cell_centres(labels: np.ndarray, weights: np.ndarray, geotransform,
     return x, y, sw, count
 
 
-def cell_of_point(x: float, y: float, geotransform, shape) -> Optional[Tuple[int, int]]:
-    """(row, col) of the cell containing (x, y), or None outside the grid."""
-    x0, dx, _, y0, _, dy = geotransform
-    col = math.floor((x - x0) / dx)
-    row = math.floor((y - y0) / dy)
-    if 0 <= row < shape[0] and 0 <= col < shape[1]:
-        return int(row), int(col)
-    return None
-
-
-def cell_centre(row: int, col: int, geotransform) -> Tuple[float, float]:
-    x0, dx, _, y0, _, dy = geotransform
-    return x0 + (col + 0.5) * dx, y0 + (row + 0.5) * dy
-
-
 # ------------------------------------------------------------------------------ algorithm
 
 
@@ -198,7 +180,6 @@ class StandsToRoadAlgorithm(TerrainMobilityAlgorithm):
         ) + machine_help()
 
     def initAlgorithm(self, config=None):  # noqa: N802
-        adv = QgsProcessingParameterDefinition.FlagAdvanced
         self.addParameter(QgsProcessingParameterFeatureSource(
             STANDS, tr("Tree stands (polygons)"), [QgsProcessing.TypeVectorPolygon]))
         self.addParameter(QgsProcessingParameterField(
@@ -212,34 +193,19 @@ class StandsToRoadAlgorithm(TerrainMobilityAlgorithm):
         self.addParameter(QgsProcessingParameterExpression(
             ROAD_FILTER, tr("Roads that can take a landing (filter expression; empty: all)"),
             parentLayerParameterName=ROADS, optional=True))
-        self.addParameter(QgsProcessingParameterRasterLayer(DEM, tr("DEM (metres, projected CRS): defines the grid")))
-        self.addParameter(QgsProcessingParameterRasterLayer(
-            RESISTANCE, tr("Horizontal resistance F_b [kN] (Cost surface output; nodata = no-go)")))
+        add_grid_parameters(self)
         self.addParameter(QgsProcessingParameterRasterLayer(
             DISADVANTAGE, tr("Coefficient of disadvantage raster (Cost surface output; nodata = forbidden)"),
             optional=True))
-        p = QgsProcessingParameterRasterLayer(REASON, tr("No-go reason raster (Cost surface output, for messages)"),
-                                              optional=True)
-        p.setFlags(p.flags() | adv)
-        self.addParameter(p)
+        self.add_parameter(QgsProcessingParameterRasterLayer(
+            REASON, tr("No-go reason raster (Cost surface output, for messages)"), optional=True), advanced=True)
         self.addParameter(QgsProcessingParameterRasterLayer(
             VOLUME_RASTER, tr("Growing stock raster [m³/ha] (for the volume-weighted centre)"), optional=True))
         p = QgsProcessingParameterEnum(CENTRE, tr("Haulage centre of a stand"), options=list(CENTRES),
                                        defaultValue="point_on_surface")
         p.setUsesStaticStrings(True)
         self.addParameter(p)
-        p = QgsProcessingParameterEnum(NEIGHBOURS, tr("Moves: 8 neighbours or 16 (with knight moves)"),
-                                       options=list(NEIGHBOUR_OPTIONS), defaultValue="16")
-        p.setUsesStaticStrings(True)
-        self.addParameter(p)
-        p = QgsProcessingParameterEnum(COST, tr("Cost to minimise: energy (kJ) or time (s)"),
-                                       options=list(COST_OPTIONS), defaultValue="energy")
-        p.setUsesStaticStrings(True)
-        self.addParameter(p)
-        self.addParameter(QgsProcessingParameterNumber(
-            LATERAL_LIMIT_DEG, tr("Lateral inclination limit [°] (§3.1.1)"), QgsProcessingParameterNumber.Double,
-            defaultValue=DEFAULTS.lateral_limit_deg, minValue=0.0, maxValue=90.0))
-        add_machine_parameters(self)
+        add_move_parameters(self)
         self.addParameter(QgsProcessingParameterFeatureSink(
             OUTPUT_ROUTES, tr("Forwarding routes"), QgsProcessing.TypeVectorLine))
         self.addParameter(QgsProcessingParameterFeatureSink(
@@ -267,68 +233,25 @@ class StandsToRoadAlgorithm(TerrainMobilityAlgorithm):
 
     # ------------------------------------------------------------------------ running
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
-        problems = self.check_parameters(parameters, context)
-        if problems:
-            self.fail("\n".join(problems))
-        workdir = tempfile.mkdtemp(prefix="standstoroad_", dir=QgsProcessingUtils.tempFolder())
-        try:
+        self.fail_on_problems(parameters, context)
+        with self.temporary_folder() as workdir:
             return self._run(parameters, context, feedback, workdir)
-        finally:
-            shutil.rmtree(workdir, ignore_errors=True)
-
-    def _raster_path(self, parameters, name, context) -> str:
-        layer = self.parameterAsRasterLayer(parameters, name, context)
-        if layer is None or not layer.isValid():
-            self.fail(tr("{0}: the raster layer could not be read.").format(name))
-        if layer.providerType() != "gdal":
-            self.fail(tr("{0}: only file rasters (GDAL) are supported, not '{1}'.").format(name, layer.providerType()))
-        return layer.source()
-
-    def _read_aligned(self, parameters, name, context, grid, resampling, workdir):
-        path = self._raster_path(parameters, name, context)
-        try:
-            aligned = rio.align_raster(path, grid, resampling, workdir=workdir)
-            return rio.read_full(aligned)
-        except rio.RasterIOError as exc:
-            self.fail(tr("{0}: {1}").format(name, str(exc)))
 
     def _run(self, parameters, context, feedback, workdir):
         machine = machine_from_parameters(self, parameters, context)
         summary = machine_summary(machine)
         centre_mode = self.parameterAsEnumString(parameters, CENTRE, context) or "point_on_surface"
-        neighbours = int(self.parameterAsEnumString(parameters, NEIGHBOURS, context) or 16)
-        cost_kind = self.parameterAsEnumString(parameters, COST, context) or "energy"
-        lateral = self.parameterAsDouble(parameters, LATERAL_LIMIT_DEG, context)
+        neighbours, cost_kind, lateral = move_options(self, parameters, context)
 
         # --- grid and rasters ---------------------------------------------------------
-        dem_layer = self.parameterAsRasterLayer(parameters, DEM, context)
-        self.require_projected(dem_layer, "DEM")
-        dem_path = self._raster_path(parameters, DEM, context)
-        try:
-            grid = rio.grid_from_raster(dem_path)
-            dem, dem_nd = rio.read_full(rio.align_raster(dem_path, grid, "bilinear", workdir=workdir))
-        except rio.RasterIOError as exc:
-            self.fail(tr("DEM: {0}").format(str(exc)))
-        dem_crs = dem_layer.crs()
+        rasters = read_route_rasters(self, parameters, context, workdir)
+        grid, dem_crs = rasters.grid, rasters.crs
         gt = grid.geotransform
-        z = np.where(dem_nd, np.nan, dem.astype(float))
-        res, res_nd = self._read_aligned(parameters, RESISTANCE, context, grid, "nearest", workdir)
-        fb = np.where(res_nd, np.inf, res.astype(float))
-        dis = None
-        if self.is_set(parameters, DISADVANTAGE):
-            d, d_nd = self._read_aligned(parameters, DISADVANTAGE, context, grid, "nearest", workdir)
-            dis = np.where(d_nd, np.inf, d.astype(float))
         reason_raster = None
         if self.is_set(parameters, REASON):
-            reason_raster = self._read_aligned(parameters, REASON, context, grid, "nearest", workdir)[0]
+            reason_raster = read_aligned(self, parameters, REASON, context, grid, workdir)[0]
         feedback.setProgress(5)
-        try:
-            surface = mroute.prepare_surface(
-                z, fb, (grid.cell_size_x, grid.cell_size_y), weight_kn=summary["W_TOTAL_KN"],
-                net_power_kw=summary["NET_POWER_KW"], max_speed_m_s=machine.max_speed_m_s,
-                neighbours=neighbours, cost=cost_kind, lateral_limit_deg=lateral, disadvantage=dis)
-        except ValueError as exc:
-            self.fail(str(exc))
+        surface = route_surface(self, machine, summary, rasters, neighbours, cost_kind, lateral)
 
         # --- roads → road cells ------------------------------------------------------
         road_rows, road_fields, road_cells_idx = self._road_cells(parameters, context, grid, dem_crs, workdir,
@@ -445,10 +368,8 @@ class StandsToRoadAlgorithm(TerrainMobilityAlgorithm):
         for f in source.getFeatures(request, QgsProcessingFeatureSource.FlagSkipGeometryValidityChecks):
             if not f.hasGeometry() or f.geometry().isEmpty():
                 continue
-            g = QgsGeometry(f.geometry())
-            try:
-                g.transform(ct)
-            except Exception as exc:  # QgsCsException
+            g, exc = reprojected(f.geometry(), ct)
+            if g is None:
                 self.fail(tr("ROADS: feature {0} cannot be reprojected to the DEM CRS: {1}").format(f.id(), exc))
             rows.append((f.id(), f.attributes(), g))
         if not rows:
@@ -456,21 +377,10 @@ class StandsToRoadAlgorithm(TerrainMobilityAlgorithm):
                 self.fail(tr("ROADS: the filter {0} selects no road (of {1} features). Loosen the expression.")
                           .format(text, source.featureCount()))
             self.fail(tr("ROADS: the layer has no road lines."))
-        path = rio.temp_path("roads", ".gpkg", workdir)
-        ds = ogr.GetDriverByName("GPKG").CreateDataSource(path)
-        srs = osr.SpatialReference()
-        srs.ImportFromWkt(dem_crs.toWkt(QgsCoordinateReferenceSystem.WKT_PREFERRED_GDAL))
-        lyr = ds.CreateLayer("roads", srs, ogr.wkbUnknown)
-        lyr.CreateField(ogr.FieldDefn("tm_idx", ogr.OFTInteger))
-        defn = lyr.GetLayerDefn()
-        lyr.StartTransaction()
-        for k, (_fid, _attrs, g) in enumerate(rows):
-            feat = ogr.Feature(defn)
-            feat.SetGeometry(ogr.CreateGeometryFromWkb(bytes(g.asWkb())))
-            feat.SetField("tm_idx", k + 1)
-            lyr.CreateFeature(feat)
-        lyr.CommitTransaction()
-        ds = None
+        path = write_gpkg(rio.temp_path("roads", ".gpkg", workdir),
+                          dem_crs.toWkt(QgsCoordinateReferenceSystem.WKT_PREFERRED_GDAL),
+                          ((k + 1, g.asWkb()) for k, (_fid, _attrs, g) in enumerate(rows)),
+                          field="tm_idx", integer=True, layer="roads")
         try:
             raster = rio.rasterize_polygons(path, grid, field="tm_idx", all_touched=True, init=0, dtype="int32",
                                             workdir=workdir)
@@ -519,10 +429,8 @@ class StandsToRoadAlgorithm(TerrainMobilityAlgorithm):
                 st["problem"] = tr("the stand has no geometry")
                 stands.append(st)
                 continue
-            g = QgsGeometry(f.geometry())
-            try:
-                g.transform(ct)
-            except Exception as exc:  # QgsCsException
+            g, exc = reprojected(f.geometry(), ct)
+            if g is None:
                 st["problem"] = tr("cannot reproject the stand to the DEM CRS: {0}").format(exc)
                 stands.append(st)
                 continue
@@ -556,23 +464,9 @@ class StandsToRoadAlgorithm(TerrainMobilityAlgorithm):
         if mode != "volume_weighted":
             return centres
         # volume-weighted mean of the stand's cells: rasterize the stands (cell centre inside)
-        path = rio.temp_path("stands", ".gpkg", workdir)
-        ds = ogr.GetDriverByName("GPKG").CreateDataSource(path)
-        srs = osr.SpatialReference()
-        srs.ImportFromWkt(grid.wkt)
-        lyr = ds.CreateLayer("stands", srs, ogr.wkbUnknown)
-        lyr.CreateField(ogr.FieldDefn("tm_idx", ogr.OFTInteger))
-        defn = lyr.GetLayerDefn()
-        lyr.StartTransaction()
-        for i, st in enumerate(stands):
-            if st["geom"] is None:
-                continue
-            feat = ogr.Feature(defn)
-            feat.SetGeometry(ogr.CreateGeometryFromWkb(bytes(st["geom"].asWkb())))
-            feat.SetField("tm_idx", i + 1)
-            lyr.CreateFeature(feat)
-        lyr.CommitTransaction()
-        ds = None
+        path = write_gpkg(rio.temp_path("stands", ".gpkg", workdir), grid.wkt,
+                          ((i + 1, st["geom"].asWkb()) for i, st in enumerate(stands) if st["geom"] is not None),
+                          field="tm_idx", integer=True, layer="stands")
         try:
             labels = rio.read_full(rio.rasterize_polygons(path, grid, field="tm_idx", init=0, dtype="int32",
                                                           workdir=workdir))[0]
@@ -580,7 +474,7 @@ class StandsToRoadAlgorithm(TerrainMobilityAlgorithm):
             return centres  # no stand on the grid: every centre is outside the DEM anyway
         weights = np.full(labels.shape, grid.cell_size_x * grid.cell_size_y)
         if self.is_set(parameters, VOLUME_RASTER):
-            vol, vol_nd = self._read_aligned(parameters, VOLUME_RASTER, context, grid, "bilinear", workdir)
+            vol, vol_nd = read_aligned(self, parameters, VOLUME_RASTER, context, grid, workdir, "bilinear")
             weights = np.where(vol_nd, 0.0, np.clip(vol.astype(float), 0.0, None)) * weights
         else:
             feedback.pushInfo(tr("CENTRE volume_weighted without VOLUME_RASTER: the cells are weighted by area."))
@@ -611,8 +505,7 @@ class StandsToRoadAlgorithm(TerrainMobilityAlgorithm):
         rf = QgsFields()
         rf.append(self._id_field(parameters, context, "start_id"))
         rf.append(QgsField("end_id", QVariant.Int))
-        for name in ROUTE_STAT_FIELDS:
-            rf.append(QgsField(name, QVariant.Double))
+        add_route_stat_fields(rf)
         rf.append(self._id_field(parameters, context, "stand_id"))
         rf.append(QgsField("landing_id", QVariant.Int))
         sink_r, id_r = self.parameterAsSink(parameters, OUTPUT_ROUTES, context, rf, QgsWkbTypes.LineString, crs)
@@ -662,11 +555,8 @@ class StandsToRoadAlgorithm(TerrainMobilityAlgorithm):
             sink_s.addFeature(f, QgsFeatureSink.FastInsert)
             if not reachable:
                 continue
-            pts = [QgsPoint(*cell_centre(rr, cc, gt)) for rr, cc in r["path"]]
-            if len(pts) == 1:
-                pts.append(QgsPoint(pts[0].x(), pts[0].y()))
             line = QgsFeature(rf)
-            line.setGeometry(QgsGeometry(QgsLineString(pts)))
+            line.setGeometry(route_line(r["path"], gt))
             line.setAttributes([st["id"], r["landing"]] + [float(r[k]) for k in ROUTE_STAT_FIELDS]
                                + [st["id"], r["landing"]])
             sink_r.addFeature(line, QgsFeatureSink.FastInsert)
@@ -690,11 +580,7 @@ class StandsToRoadAlgorithm(TerrainMobilityAlgorithm):
         """Style the sinks Processing loads into the project (dialog runs); harmless in qgis_process."""
         for name, style in ((OUTPUT_STANDS, stands_style), (OUTPUT_ROUTES, routes_style),
                             (OUTPUT_LANDINGS, landings_style)):
-            dest = out.get(name)
-            if dest and context.willLoadLayerOnCompletion(dest):
-                post = _StylePostProcessor(style)
-                _POST_PROCESSORS.append(post)
-                context.layerToLoadOnCompletionDetails(dest).setPostProcessor(post)
+            self.style_sink_on_completion(context, out.get(name), style)
 
 
 # ------------------------------------------------------------------------------ styles
@@ -719,13 +605,6 @@ def stands_style(layer):
     root.appendChild(QgsRuleBasedRenderer.Rule(sym, filterExp="\"reachable\" = 'no'",
                                                label=tr("no route to a road")))
     layer.setRenderer(QgsRuleBasedRenderer(root))
-
-
-def routes_style(layer):
-    from qgis.core import QgsLineSymbol, QgsSingleSymbolRenderer
-
-    sym = QgsLineSymbol.createSimple({"line_color": "#7a0177", "line_width": "0.6", "capstyle": "round"})
-    layer.setRenderer(QgsSingleSymbolRenderer(sym))
 
 
 def landings_style(layer):

@@ -1,0 +1,192 @@
+"""Route glue shared by *Optimal route* and *Stands to road* (§7): one definition of each piece.
+
+* parameters: :func:`add_grid_parameters` (DEM, RESISTANCE), :func:`add_move_parameters`
+  (NEIGHBOURS, COST, LATERAL_LIMIT_DEG and the machine) and :func:`move_options`;
+* rasters: :func:`read_aligned` (a raster parameter on the DEM grid) and :func:`read_route_rasters`
+  (DEM heights, F_b and the optional coefficient of disadvantage, no-go as ±inf / NaN);
+* :func:`route_surface` — :func:`model.route.prepare_surface` for the machine;
+* cells: :func:`cell_of_point`, :func:`cell_centre`, :func:`reprojected` (a geometry in the DEM CRS);
+* outputs: :data:`ROUTE_STAT_FIELDS`, :func:`add_route_stat_fields`, :func:`route_line`,
+  :func:`routes_style`.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple, Optional, Tuple
+
+import numpy as np
+from qgis.core import (
+    QgsCoordinateReferenceSystem,
+    QgsField,
+    QgsGeometry,
+    QgsLineString,
+    QgsPoint,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterRasterLayer,
+)
+from qgis.PyQt.QtCore import QVariant
+
+from ..i18n_support import tr
+from ..model import route as mroute
+from ..model.parameters import DEFAULTS
+from . import raster_io as rio
+from .machine_params import add_machine_parameters
+
+DEM = "DEM"
+RESISTANCE = "RESISTANCE"
+DISADVANTAGE = "DISADVANTAGE"
+NEIGHBOURS = "NEIGHBOURS"
+COST = "COST"
+LATERAL_LIMIT_DEG = "LATERAL_LIMIT_DEG"
+
+NEIGHBOUR_OPTIONS = ("8", "16")
+COST_OPTIONS = tuple(mroute.COST_KINDS)  # energy, time
+
+ROUTE_STAT_FIELDS = ("cost", "length_m", "surface_length_m", "energy_kj", "time_s", "max_slope_deg",
+                     "max_lateral_deg", "mean_speed_m_s")
+"""Route attributes of OUTPUT_ROUTES (after the start and end ids), keys of the model's route stats."""
+
+
+# ------------------------------------------------------------------------------ parameters
+
+
+def add_grid_parameters(alg) -> None:
+    """DEM (defines the grid) and RESISTANCE (F_b of *Cost surface*)."""
+    alg.addParameter(QgsProcessingParameterRasterLayer(DEM, tr("DEM (metres, projected CRS): defines the grid")))
+    alg.addParameter(QgsProcessingParameterRasterLayer(
+        RESISTANCE, tr("Horizontal resistance F_b [kN] (Cost surface output; nodata = no-go)")))
+
+
+def add_move_parameters(alg) -> None:
+    """NEIGHBOURS, COST, LATERAL_LIMIT_DEG, then the machine parameters."""
+    p = QgsProcessingParameterEnum(NEIGHBOURS, tr("Moves: 8 neighbours or 16 (with knight moves)"),
+                                   options=list(NEIGHBOUR_OPTIONS), defaultValue="16")
+    p.setUsesStaticStrings(True)
+    alg.addParameter(p)
+    p = QgsProcessingParameterEnum(COST, tr("Cost to minimise: energy (kJ) or time (s)"),
+                                   options=list(COST_OPTIONS), defaultValue="energy")
+    p.setUsesStaticStrings(True)
+    alg.addParameter(p)
+    alg.addParameter(QgsProcessingParameterNumber(
+        LATERAL_LIMIT_DEG, tr("Lateral inclination limit [°] (§3.1.1)"), QgsProcessingParameterNumber.Double,
+        defaultValue=DEFAULTS.lateral_limit_deg, minValue=0.0, maxValue=90.0))
+    add_machine_parameters(alg)
+
+
+def move_options(alg, parameters, context) -> Tuple[int, str, float]:
+    """(neighbours 8/16, cost kind, lateral inclination limit °) of :func:`add_move_parameters`."""
+    neighbours = int(alg.parameterAsEnumString(parameters, NEIGHBOURS, context) or 16)
+    cost_kind = alg.parameterAsEnumString(parameters, COST, context) or "energy"
+    lateral = alg.parameterAsDouble(parameters, LATERAL_LIMIT_DEG, context)
+    return neighbours, cost_kind, lateral
+
+
+# ------------------------------------------------------------------------------ rasters
+
+
+class RouteRasters(NamedTuple):
+    grid: rio.GridSpec
+    crs: QgsCoordinateReferenceSystem
+    """The DEM's CRS (of the grid, the points and the outputs)."""
+    z: np.ndarray
+    """Heights [m], NaN = DEM nodata."""
+    fb: np.ndarray
+    """Horizontal resistance F_b [kN], inf = no-go (nodata)."""
+    disadvantage: Optional[np.ndarray]
+    """Coefficient of disadvantage, inf = forbidden (nodata); None without DISADVANTAGE."""
+
+
+def read_aligned(alg, parameters, name, context, grid, workdir, resampling="nearest"):
+    """(values, nodata mask) of raster parameter ``name`` aligned to ``grid``; fails naming it."""
+    path = alg.raster_source(parameters, name, context)
+    try:
+        return rio.read_full(rio.align_raster(path, grid, resampling, workdir=workdir))
+    except rio.RasterIOError as exc:
+        alg.fail(tr("{0}: {1}").format(name, str(exc)))
+
+
+def read_route_rasters(alg, parameters, context, workdir) -> RouteRasters:
+    """The DEM (projected CRS required; its grid), RESISTANCE and the optional DISADVANTAGE on it."""
+    dem_layer = alg.parameterAsRasterLayer(parameters, DEM, context)
+    alg.require_projected(dem_layer, "DEM")
+    dem_path = alg.raster_source(parameters, DEM, context)
+    try:
+        grid = rio.grid_from_raster(dem_path)
+        dem, dem_nd = rio.read_full(rio.align_raster(dem_path, grid, "bilinear", workdir=workdir))
+    except rio.RasterIOError as exc:
+        alg.fail(tr("DEM: {0}").format(str(exc)))
+    z = np.where(dem_nd, np.nan, dem.astype(float))
+    res, res_nd = read_aligned(alg, parameters, RESISTANCE, context, grid, workdir)
+    fb = np.where(res_nd, np.inf, res.astype(float))
+    dis = None
+    if alg.is_set(parameters, DISADVANTAGE):
+        d, d_nd = read_aligned(alg, parameters, DISADVANTAGE, context, grid, workdir)
+        dis = np.where(d_nd, np.inf, d.astype(float))
+    return RouteRasters(grid, dem_layer.crs(), z, fb, dis)
+
+
+def route_surface(alg, machine, summary, rasters: RouteRasters, neighbours, cost_kind, lateral_limit_deg):
+    """:func:`model.route.prepare_surface` of the machine (``summary`` = machine_summary) on the rasters."""
+    grid = rasters.grid
+    try:
+        return mroute.prepare_surface(
+            rasters.z, rasters.fb, (grid.cell_size_x, grid.cell_size_y), weight_kn=summary["W_TOTAL_KN"],
+            net_power_kw=summary["NET_POWER_KW"], max_speed_m_s=machine.max_speed_m_s,
+            neighbours=neighbours, cost=cost_kind, lateral_limit_deg=lateral_limit_deg,
+            disadvantage=rasters.disadvantage)
+    except ValueError as exc:
+        alg.fail(str(exc))
+
+
+# ------------------------------------------------------------------------------ cells
+
+
+def cell_of_point(x: float, y: float, geotransform, shape) -> Optional[Tuple[int, int]]:
+    """(row, col) of the cell containing (x, y), or None outside the grid."""
+    x0, dx, _, y0, _, dy = geotransform
+    col = math.floor((x - x0) / dx)
+    row = math.floor((y - y0) / dy)
+    if 0 <= row < shape[0] and 0 <= col < shape[1]:
+        return int(row), int(col)
+    return None
+
+
+def cell_centre(row: int, col: int, geotransform) -> Tuple[float, float]:
+    x0, dx, _, y0, _, dy = geotransform
+    return x0 + (col + 0.5) * dx, y0 + (row + 0.5) * dy
+
+
+def reprojected(geometry, transform):
+    """(a copy of ``geometry`` reprojected by the QgsCoordinateTransform, None), or (None, the error)."""
+    g = QgsGeometry(geometry)
+    try:
+        g.transform(transform)
+    except Exception as exc:  # QgsCsException
+        return None, exc
+    return g, None
+
+
+# ------------------------------------------------------------------------------ outputs
+
+
+def add_route_stat_fields(fields) -> None:
+    """Append the :data:`ROUTE_STAT_FIELDS` (doubles) to ``fields``."""
+    for name in ROUTE_STAT_FIELDS:
+        fields.append(QgsField(name, QVariant.Double))
+
+
+def route_line(path, geotransform) -> QgsGeometry:
+    """The line through the centres of the route's cells (a one-cell route: a zero-length line)."""
+    pts = [QgsPoint(*cell_centre(rr, cc, geotransform)) for rr, cc in path]
+    if len(pts) == 1:
+        pts.append(QgsPoint(pts[0].x(), pts[0].y()))
+    return QgsGeometry(QgsLineString(pts))
+
+
+def routes_style(layer):
+    from qgis.core import QgsLineSymbol, QgsSingleSymbolRenderer
+
+    sym = QgsLineSymbol.createSimple({"line_color": "#7a0177", "line_width": "0.6", "capstyle": "round"})
+    layer.setRenderer(QgsSingleSymbolRenderer(sym))
