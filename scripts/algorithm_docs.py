@@ -21,8 +21,9 @@ import re
 import sys
 from pathlib import Path
 
+from plugin_import import ensure_package_path
+
 ROOT = Path(__file__).resolve().parents[1]
-PKG = ROOT / "build" / "pkg"
 OUT = ROOT / "docs" / "algorithms.md"
 REPO_URL = "https://github.com/terrain-mobility/terrain_mobility/blob/main"
 
@@ -204,14 +205,6 @@ check on a slope (eq 2.11) — are applied move by move by the route algorithms.
 """
 
 
-def _importable():
-    PKG.mkdir(parents=True, exist_ok=True)
-    link = PKG / "terrain_mobility"
-    if not link.exists():
-        link.symlink_to(ROOT, target_is_directory=True)
-    sys.path.insert(0, str(PKG))
-
-
 def _cell(text) -> str:
     return html.escape(str(text), quote=False).replace("|", "\\|").replace("\n", " ")
 
@@ -337,7 +330,7 @@ def main(argv=None) -> int:
     ap.add_argument("--check", action="store_true", help="exit 1 if the file is not up to date")
     args = ap.parse_args(argv)
     os.environ["TERRAIN_MOBILITY_LOCALE"] = "en"
-    _importable()
+    ensure_package_path()
     from qgis.core import QgsApplication
 
     app = QgsApplication([], False)

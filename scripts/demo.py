@@ -34,6 +34,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from plugin_import import ensure_package_path
+
 ROOT = Path(__file__).resolve().parents[1]
 QGIS_PROCESS = ROOT / "scripts" / "qgis_process.sh"
 MODEL = ROOT / "resources" / "models" / "stands_to_road.model3"
@@ -48,25 +50,11 @@ SEASON_TEXT = {
 }
 
 
-def _ensure_package_path():
-    pkg = ROOT / "build" / "pkg"
-    link = pkg / "terrain_mobility"
-    pkg.mkdir(parents=True, exist_ok=True)
-    if not link.exists():
-        try:
-            link.symlink_to(ROOT, target_is_directory=True)
-        except FileExistsError:
-            pass
-    if str(pkg) not in sys.path:
-        sys.path.insert(0, str(pkg))
-    return pkg
-
-
 class QgisProcess:
     """``qgis_process --json run`` in a private QGIS profile with the plugin from this checkout."""
 
     def __init__(self, home: str):
-        pkg = _ensure_package_path()
+        pkg = ensure_package_path()
         self.env = {
             "HOME": home,
             "PATH": "/usr/local/sbin:/usr/sbin:/usr/bin:/sbin:/bin",
@@ -208,7 +196,7 @@ def collect_results(out_dir: Path, results: list) -> str:
 
 
 def render(out_dir: Path, area: dict, results: list) -> list:
-    _ensure_package_path()
+    ensure_package_path()
     sys.path.insert(0, str(ROOT / "scripts"))
     from qgis.core import QgsApplication
     from render_map import render_map
@@ -267,7 +255,7 @@ def main(argv=None) -> int:
     out_dir = Path(a.out).resolve()
     out_dir.mkdir(parents=True, exist_ok=True)
     t0 = time.time()
-    _ensure_package_path()
+    ensure_package_path()
     from terrain_mobility.resources import sample_area
 
     print(f"== sample area ({a.size[0]} × {a.size[1]} cells of 10 m, EPSG:3067) → {out_dir / 'area'}")

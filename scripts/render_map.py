@@ -16,23 +16,9 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-from pathlib import Path
 from typing import Optional
 
-ROOT = Path(__file__).resolve().parents[1]
-
-
-def _ensure_package_path():
-    pkg = ROOT / "build" / "pkg"
-    link = pkg / "terrain_mobility"
-    pkg.mkdir(parents=True, exist_ok=True)
-    if not link.exists():
-        try:
-            link.symlink_to(ROOT, target_is_directory=True)
-        except FileExistsError:
-            pass
-    if str(pkg) not in sys.path:
-        sys.path.insert(0, str(pkg))
+from plugin_import import ensure_package_path
 
 
 def _vector(path: str, layer: Optional[str], name: str):
@@ -276,7 +262,7 @@ def main(argv=None) -> int:
     ap.add_argument("--subtitle", default="")
     ap.add_argument("--dpi", type=int, default=96)
     a = ap.parse_args(argv)
-    _ensure_package_path()
+    ensure_package_path()
     from qgis.core import QgsApplication
 
     app = QgsApplication([], False)

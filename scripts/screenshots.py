@@ -24,18 +24,10 @@ import sys
 import tempfile
 from pathlib import Path
 
+from plugin_import import ensure_package_path
+
 ROOT = Path(__file__).resolve().parents[1]
-PKG = ROOT / "build" / "pkg"
 MAX_BYTES = 200 * 1024
-
-
-def _importable():
-    """Import the repository as the package ``terrain_mobility`` (as tests/conftest.py does)."""
-    PKG.mkdir(parents=True, exist_ok=True)
-    link = PKG / "terrain_mobility"
-    if not link.exists():
-        link.symlink_to(ROOT, target_is_directory=True)
-    sys.path.insert(0, str(PKG))
 
 
 # What an analyst would have filled in on the sample area (layer names of _load_sample_area).
@@ -146,7 +138,7 @@ def main(argv=None) -> int:
         print("no X display: run under xvfb-run (make screenshots)", file=sys.stderr)
         return 2
     os.environ["TERRAIN_MOBILITY_LOCALE"] = args.locale
-    _importable()
+    ensure_package_path()
 
     from qgis.core import QgsApplication, QgsProject
     from qgis.PyQt.QtCore import QCoreApplication, QEventLoop, QTimer
