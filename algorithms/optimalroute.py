@@ -35,23 +35,10 @@ from ..i18n_support import tr
 from ..model import route as mroute
 from ..model.machine import machine_summary
 from . import raster_io as rio
+from . import route_common as rc
 from . import styling
 from .base import TerrainMobilityAlgorithm
 from .machine_params import machine_from_parameters, machine_help, machine_problems
-from .route_common import (
-    DISADVANTAGE,
-    ROUTE_STAT_FIELDS,
-    add_grid_parameters,
-    add_move_parameters,
-    add_route_stat_fields,
-    cell_of_point,
-    move_options,
-    read_route_rasters,
-    reprojected,
-    route_line,
-    route_surface,
-    routes_style,
-)
 
 START_POINTS = "START_POINTS"
 END_POINTS = "END_POINTS"
@@ -103,14 +90,14 @@ class OptimalRouteAlgorithm(TerrainMobilityAlgorithm):
         ) + machine_help()
 
     def initAlgorithm(self, config=None):  # noqa: N802
-        add_grid_parameters(self)
+        rc.add_grid_parameters(self)
         self.addParameter(QgsProcessingParameterFeatureSource(
             START_POINTS, tr("Start points"), [QgsProcessing.TypeVectorPoint]))
         self.addParameter(QgsProcessingParameterFeatureSource(
             END_POINTS, tr("End points"), [QgsProcessing.TypeVectorPoint]))
-        add_move_parameters(self)
+        rc.add_move_parameters(self)
         self.addParameter(QgsProcessingParameterRasterLayer(
-            DISADVANTAGE, tr("Coefficient of disadvantage raster (nodata = forbidden)"), optional=True))
+            rc.DISADVANTAGE, tr("Coefficient of disadvantage raster (nodata = forbidden)"), optional=True))
         self.addParameter(QgsProcessingParameterBoolean(
             EVERY_END, tr("Route from every start to every end (else: to the cheapest end)"), defaultValue=False))
         self.addParameter(QgsProcessingParameterFeatureSink(OUTPUT_ROUTES, tr("Optimal routes"),
@@ -142,7 +129,7 @@ class OptimalRouteAlgorithm(TerrainMobilityAlgorithm):
             if not f.hasGeometry() or f.geometry().isEmpty():
                 out.append((fid, None, tr("{0} {1} has no geometry").format(what, fid)))
                 continue
-            g, exc = reprojected(f.geometry(), ct)
+            g, exc = rc.reprojected(f.geometry(), ct)
             if g is None:
                 out.append((fid, None, tr("{0} {1} cannot be reprojected to the DEM CRS: {2}").format(what, fid, exc)))
                 continue
@@ -153,7 +140,7 @@ class OptimalRouteAlgorithm(TerrainMobilityAlgorithm):
                 pt = pts[0]
             else:
                 pt = g.asPoint()
-            cell = cell_of_point(pt.x(), pt.y(), grid.geotransform, (grid.ysize, grid.xsize))
+            cell = rc.cell_of_point(pt.x(), pt.y(), grid.geotransform, (grid.ysize, grid.xsize))
             out.append((fid, cell, None if cell else tr("{0} {1} is outside the DEM").format(what, fid)))
         if not out:
             self.fail(tr("{0}: the layer has no features.").format(name))
@@ -162,16 +149,16 @@ class OptimalRouteAlgorithm(TerrainMobilityAlgorithm):
     def _run(self, parameters, context, feedback, workdir):
         machine = machine_from_parameters(self, parameters, context)
         summary = machine_summary(machine)
-        neighbours, cost_kind, lateral = move_options(self, parameters, context)
+        neighbours, cost_kind, lateral = rc.move_options(self, parameters, context)
         every = self.parameterAsBoolean(parameters, EVERY_END, context)
 
-        rasters = read_route_rasters(self, parameters, context, workdir)
+        rasters = rc.read_route_rasters(self, parameters, context, workdir)
         grid, dem_crs = rasters.grid, rasters.crs
         feedback.pushInfo(tr("Grid: {0} × {1} cells of {2:g} × {3:g} m; W = {4:.1f} kN, P_net = {5:.1f} kW, "
                              "F_min = {6:.2f} kN.").format(grid.xsize, grid.ysize, grid.cell_size_x,
                                                             grid.cell_size_y, summary["W_TOTAL_KN"],
                                                             summary["NET_POWER_KW"], summary["F_MIN_KN"]))
-        surface = route_surface(self, machine, summary, rasters, neighbours, cost_kind, lateral)
+        surface = rc.route_surface(self, machine, summary, rasters, neighbours, cost_kind, lateral)
         feedback.setProgress(10)
 
         starts = self._points(parameters, START_POINTS, context, dem_crs, grid, feedback)
@@ -196,7 +183,7 @@ class OptimalRouteAlgorithm(TerrainMobilityAlgorithm):
         fields = QgsFields()
         fields.append(QgsField("start_id", QVariant.LongLong))
         fields.append(QgsField("end_id", QVariant.LongLong))
-        add_route_stat_fields(fields)
+        rc.add_route_stat_fields(fields)
         fields.append(QgsField("status", QVariant.String))
         fields.append(QgsField("message", QVariant.String))
         sink, dest = self.parameterAsSink(parameters, OUTPUT_ROUTES, context, fields, QgsWkbTypes.LineString, dem_crs)
@@ -209,12 +196,12 @@ class OptimalRouteAlgorithm(TerrainMobilityAlgorithm):
             f = QgsFeature(fields)
             if r.status == "ok":
                 n_ok += 1
-                f.setGeometry(route_line(r.path, grid.geotransform))
-                f.setAttributes([sid, eid] + [float(r.stats[k]) for k in ROUTE_STAT_FIELDS] + ["ok", ""])
+                f.setGeometry(rc.route_line(r.path, grid.geotransform))
+                f.setAttributes([sid, eid] + [float(r.stats[k]) for k in rc.ROUTE_STAT_FIELDS] + ["ok", ""])
             else:
                 msg = self._message(r.message, starts, ends, r, surface)
                 feedback.reportError(msg, fatalError=False)
-                f.setAttributes([sid, eid] + [None] * len(ROUTE_STAT_FIELDS) + ["error", msg])
+                f.setAttributes([sid, eid] + [None] * len(rc.ROUTE_STAT_FIELDS) + ["error", msg])
             sink.addFeature(f, QgsFeatureSink.FastInsert)
         feedback.pushInfo(tr("{0} of {1} routes found.").format(n_ok, len(routes)))
 
@@ -243,7 +230,7 @@ class OptimalRouteAlgorithm(TerrainMobilityAlgorithm):
         self.load_on_completion(context, written[OUTPUT_ACCUMULATED], tr("Accumulated cost to the nearest end"),
                                 OUTPUT_ACCUMULATED, style=styling.pseudocolor_style(rng))
         self.load_on_completion(context, written[OUTPUT_BACKLINK], tr("Backlink (direction code)"), OUTPUT_BACKLINK)
-        self.style_sink_on_completion(context, dest, routes_style)
+        self.style_sink_on_completion(context, dest, rc.routes_style)
         return {OUTPUT_ROUTES: dest, OUTPUT_ACCUMULATED: written[OUTPUT_ACCUMULATED],
                 OUTPUT_BACKLINK: written[OUTPUT_BACKLINK]}
 
