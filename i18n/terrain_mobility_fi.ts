@@ -14,201 +14,185 @@
         <translation>Maastoliikkuvuus: metsäkoneiden ajokelpoisuus ja maastoreititys</translation>
     </message>
     <message>
-        <location filename="../algorithms/base.py" line="38"/>
+        <location filename="../algorithms/base.py" line="44"/>
         <source>Machine</source>
         <translation>Kone</translation>
     </message>
     <message>
-        <location filename="../algorithms/base.py" line="39"/>
+        <location filename="../algorithms/base.py" line="45"/>
         <source>Terrain</source>
         <translation>Maasto</translation>
     </message>
     <message>
-        <location filename="../algorithms/base.py" line="40"/>
+        <location filename="../algorithms/base.py" line="46"/>
         <source>Weather</source>
         <translation>Sää</translation>
     </message>
     <message>
-        <location filename="../algorithms/base.py" line="41"/>
+        <location filename="../algorithms/base.py" line="47"/>
         <source>Routing</source>
         <translation>Reititys</translation>
     </message>
     <message>
-        <location filename="../algorithms/base.py" line="42"/>
+        <location filename="../algorithms/base.py" line="48"/>
         <source>Workflow</source>
         <translation>Työnkulku</translation>
     </message>
     <message>
-        <location filename="../algorithms/base.py" line="117"/>
+        <location filename="../algorithms/base.py" line="162"/>
+        <source>{0}: the raster layer could not be read.</source>
+        <translation>{0}: rasteritasoa ei voitu lukea.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/base.py" line="164"/>
+        <source>{0}: only file rasters (GDAL) are supported, not '{1}'.</source>
+        <translation>{0}: vain tiedostorasterit (GDAL) ovat tuettuja, ei '{1}'.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/base.py" line="179"/>
         <source>The {0} layer could not be read.</source>
         <translation>Tasoa {0} ei voitu lukea.</translation>
     </message>
     <message>
-        <location filename="../algorithms/base.py" line="120"/>
+        <location filename="../algorithms/base.py" line="182"/>
         <source>The {0} has no valid coordinate reference system.</source>
         <translation>Tasolla {0} ei ole kelvollista koordinaattijärjestelmää.</translation>
     </message>
     <message>
-        <location filename="../algorithms/base.py" line="123"/>
+        <location filename="../algorithms/base.py" line="185"/>
         <source>The {0} is in a geographic CRS ({1}, degrees). Terrain Mobility needs metres: reproject it first to a projected CRS such as ETRS-TM35FIN (EPSG:3067) with Raster ▸ Projections ▸ Warp (Reproject).</source>
         <translation>Taso {0} on maantieteellisessä koordinaattijärjestelmässä ({1}, asteina). Maastoliikkuvuus tarvitsee metrit: projisoi taso ensin tasokoordinaatistoon, esimerkiksi ETRS-TM35FIN (EPSG:3067), valikosta Rasteri ▸ Projektiot ▸ Muunna (uudelleenprojisoi).</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="104"/>
-        <location filename="../algorithms/costsurface.py" line="104"/>
-        <location filename="../algorithms/costsurface.py" line="104"/>
-        <location filename="../algorithms/costsurface.py" line="104"/>
-        <location filename="../algorithms/costsurface.py" line="104"/>
+        <location filename="../algorithms/costsurface.py" line="98"/>
+        <location filename="../algorithms/costsurface.py" line="98"/>
+        <location filename="../algorithms/costsurface.py" line="98"/>
+        <location filename="../algorithms/costsurface.py" line="98"/>
+        <location filename="../algorithms/costsurface.py" line="98"/>
         <source>Soil water content</source>
         <translation>Maan vesipitoisuus</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="105"/>
-        <location filename="../algorithms/costsurface.py" line="105"/>
-        <location filename="../algorithms/costsurface.py" line="105"/>
-        <location filename="../algorithms/costsurface.py" line="105"/>
-        <location filename="../algorithms/costsurface.py" line="105"/>
+        <location filename="../algorithms/costsurface.py" line="99"/>
+        <location filename="../algorithms/costsurface.py" line="99"/>
+        <location filename="../algorithms/costsurface.py" line="99"/>
+        <location filename="../algorithms/costsurface.py" line="99"/>
+        <location filename="../algorithms/costsurface.py" line="99"/>
         <source>Snow depth</source>
         <translation>Lumensyvyys</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="106"/>
-        <location filename="../algorithms/costsurface.py" line="106"/>
-        <location filename="../algorithms/costsurface.py" line="106"/>
-        <location filename="../algorithms/costsurface.py" line="106"/>
-        <location filename="../algorithms/costsurface.py" line="106"/>
-        <location filename="../algorithms/frostdepth.py" line="109"/>
+        <location filename="../algorithms/costsurface.py" line="100"/>
+        <location filename="../algorithms/costsurface.py" line="100"/>
+        <location filename="../algorithms/costsurface.py" line="100"/>
+        <location filename="../algorithms/costsurface.py" line="100"/>
+        <location filename="../algorithms/costsurface.py" line="100"/>
+        <location filename="../algorithms/frostdepth.py" line="104"/>
         <source>Frost depth</source>
         <translation>Roudan syvyys</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="107"/>
-        <location filename="../algorithms/costsurface.py" line="107"/>
-        <location filename="../algorithms/costsurface.py" line="107"/>
-        <location filename="../algorithms/costsurface.py" line="107"/>
-        <location filename="../algorithms/costsurface.py" line="107"/>
+        <location filename="../algorithms/costsurface.py" line="101"/>
+        <location filename="../algorithms/costsurface.py" line="101"/>
+        <location filename="../algorithms/costsurface.py" line="101"/>
+        <location filename="../algorithms/costsurface.py" line="101"/>
+        <location filename="../algorithms/costsurface.py" line="101"/>
         <source>Obstacles (summed height per metre travelled)</source>
         <translation>Esteet (yhteenlaskettu korkeus ajettua metriä kohti)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="109"/>
-        <location filename="../algorithms/costsurface.py" line="109"/>
-        <location filename="../algorithms/costsurface.py" line="109"/>
-        <location filename="../algorithms/costsurface.py" line="109"/>
-        <location filename="../algorithms/costsurface.py" line="109"/>
+        <location filename="../algorithms/costsurface.py" line="103"/>
+        <location filename="../algorithms/costsurface.py" line="103"/>
+        <location filename="../algorithms/costsurface.py" line="103"/>
+        <location filename="../algorithms/costsurface.py" line="103"/>
+        <location filename="../algorithms/costsurface.py" line="103"/>
         <source>Highest obstacle</source>
         <translation>Korkein este</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="114"/>
-        <location filename="../algorithms/costsurface.py" line="234"/>
+        <location filename="../algorithms/costsurface.py" line="108"/>
+        <location filename="../algorithms/costsurface.py" line="213"/>
         <source>Rolling resistance coefficient μ_R (band 1 front, 2 rear)</source>
         <translation>Vierintävastuskerroin μ_R (kanava 1 etu, 2 taka)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="116"/>
-        <location filename="../algorithms/costsurface.py" line="234"/>
+        <location filename="../algorithms/costsurface.py" line="110"/>
+        <location filename="../algorithms/costsurface.py" line="213"/>
         <source>Sinkage z [m] (band 1 front, 2 rear)</source>
         <translation>Uppouma z [m] (kanava 1 etu, 2 taka)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="118"/>
-        <location filename="../algorithms/costsurface.py" line="234"/>
+        <location filename="../algorithms/costsurface.py" line="112"/>
+        <location filename="../algorithms/costsurface.py" line="213"/>
         <source>Safe wheel load W_imax [kN] (band 1 front, 2 rear)</source>
         <translation>Turvallinen pyöräkuorma W_imax [kN] (kanava 1 etu, 2 taka)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="120"/>
-        <location filename="../algorithms/costsurface.py" line="234"/>
+        <location filename="../algorithms/costsurface.py" line="114"/>
+        <location filename="../algorithms/costsurface.py" line="213"/>
         <source>Tyre chains needed (1 = yes)</source>
         <translation>Rengasketjut tarvitaan (1 = kyllä)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="121"/>
-        <location filename="../algorithms/costsurface.py" line="234"/>
+        <location filename="../algorithms/costsurface.py" line="115"/>
+        <location filename="../algorithms/costsurface.py" line="213"/>
         <source>Coefficient of disadvantage (input of the route's DISADVANTAGE)</source>
         <translation>Haittakerroin (reitin DISADVANTAGE-syöte)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="133"/>
+        <location filename="../algorithms/costsurface.py" line="127"/>
         <source>cost surface,friction,resistance,trafficability,soil,snow,frost,ice,no-go,bearing capacity</source>
         <translation>kustannuspinta,kitka,kulkuvastus,ajokelpoisuus,maalaji,lumi,routa,jää,kulkueste,kantavuus,cost surface,friction,resistance,trafficability,soil,snow,frost,ice,no-go,bearing capacity</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="136"/>
+        <location filename="../algorithms/costsurface.py" line="130"/>
         <source>Cost surface (horizontal resistance)</source>
         <translation>Kustannuspinta (vaakasuora kulkuvastus)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="139"/>
+        <location filename="../algorithms/costsurface.py" line="133"/>
         <source>&lt;p&gt;Computes the paper's cost surface of a cell (§7.1, horizontal factor (b)) for one machine: the direction-independent horizontal resistance &lt;b&gt;F_b = rolling + obstacle + snow&lt;/b&gt; (kN), the dimensionless &lt;b&gt;friction F_b / F_min&lt;/b&gt; (F_min = rolling on a paved road, 0.015·W) and the &lt;b&gt;no-go reason&lt;/b&gt; code of every cell (bit flags; 0 = passable; several limits add up). No-go cells are nodata in the resistance and friction rasters. Slope and lateral inclination depend on the direction of travel and are applied by the route algorithm.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Inputs&lt;/b&gt; are aligned to the DEM grid with GDAL (nearest for soil codes, bilinear for moisture/snow/frost/obstacles; other CRS are reprojected). The DEM must be in a projected CRS (metres) unless &lt;i&gt;Reproject a geographic DEM&lt;/i&gt; is ticked. Soil comes from a raster of soil codes or from polygons with a code field; codes must be in the soil table (soils.csv format). Each condition is a constant, or a raster that overrides it; empty moisture means the natural moisture of the soil table. Water polygons use the ice rules (§3.2.6) instead of the soil. Disadvantage polygons carry a coefficient of disadvantage (§3.1.3; a field or an expression that may use &lt;code&gt;@HOUR&lt;/code&gt; or &lt;code&gt;"HOUR"&lt;/code&gt;); an empty value or ≥ 1e9 means forbidden; outside the polygons it is 1; where polygons overlap the largest wins. Clearance polygons (gates, underpasses) hold the maximum passable width and height (m).&lt;/p&gt;&lt;p&gt;Optional diagnostics: rolling coefficient, sinkage and safe wheel load (band 1 front axle, band 2 rear axle), where tyre chains are needed, and the coefficient of disadvantage raster for the route algorithm's DISADVANTAGE input (forbidden = nodata).&lt;/p&gt;</source>
         <translation>&lt;p&gt;Laskee mallin kustannuspinnan solulle (§7.1, vaakatekijä (b)) yhdelle koneelle: suunnasta riippumattoman vaakasuoran kulkuvastuksen &lt;b&gt;F_b = vierintä + esteet + lumi&lt;/b&gt; (kN), dimensiottoman &lt;b&gt;kitkan F_b / F_min&lt;/b&gt; (F_min = vierintävastus päällystetyllä tiellä, 0,015·W) ja jokaisen solun &lt;b&gt;ajokelvottomuuden syykoodin&lt;/b&gt; (bittiliput; 0 = ajettava; useat rajat summautuvat). Ajokelvottomat solut ovat kulkuvastus- ja kitkarastereissa nodata-arvoisia. Kaltevuus ja sivukaltevuus riippuvat ajosuunnasta, ja ne ottaa huomioon reititysalgoritmi.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Syötteet&lt;/b&gt; sovitetaan korkeusmallin hilaan GDALilla (maalajikoodeille lähin naapuri, kosteudelle/lumelle/roudalle/esteille bilineaarinen; muut koordinaattijärjestelmät projisoidaan). Korkeusmallin on oltava tasokoordinaatistossa (metrit), ellei &lt;i&gt;Projisoi maantieteellinen korkeusmalli&lt;/i&gt; ole valittuna. Maalaji saadaan maalajikoodien rasterista tai polygoneista, joilla on koodikenttä; koodien on löydyttävä maalajitaulukosta (soils.csv-muoto). Jokainen olosuhde on vakio tai rasteri, joka korvaa vakion; tyhjä kosteus tarkoittaa maalajitaulukon luonnollista kosteutta. Vesialueilla käytetään maalajin sijaan jään kantavuuden sääntöjä (§3.2.6). Haittapolygoneilla on haittakerroin (§3.1.3; kenttä tai lauseke, jossa voi käyttää &lt;code&gt;@HOUR&lt;/code&gt; tai &lt;code&gt;"HOUR"&lt;/code&gt;); tyhjä arvo tai ≥ 1e9 tarkoittaa kiellettyä; polygonien ulkopuolella kerroin on 1; päällekkäisistä polygoneista suurin ratkaisee. Läpikulkupolygoneissa (portit, alikulut) on suurin sallittu leveys ja korkeus (m).&lt;/p&gt;&lt;p&gt;Valinnaiset diagnostiikkatasot: vierintävastuskerroin, uppouma ja turvallinen pyöräkuorma (kanava 1 etuakseli, kanava 2 taka-akseli), missä rengasketjut tarvitaan, sekä haittakerroinrasteri reititysalgoritmin DISADVANTAGE-syötteeksi (kielletty = nodata).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="159"/>
+        <location filename="../algorithms/costsurface.py" line="153"/>
         <source>&lt;p&gt;&lt;b&gt;Conditions and the paper&lt;/b&gt;: soil water content (%) lowers the shear strength (§3.2.4, eq 3.21, table 3.6); the safe wheel load comes from plasticity theory (eq 3.10–3.16), on frozen ground from the frost plate (eq 3.22–3.23, frost depth in m); sinkage and rolling resistance follow eq 3.17–3.20; snow depth (m) gives the snow resistance F_S (eq 3.5 low, 3.6 high density) and is no-go above 30 % of the tyre diameter (50 % with chains, §3.2.1); obstacles (summed height per metre, m/m) give μ_o (eq 3.4) and the highest obstacle (m) is no-go above the ground clearance (§3.1.2); lake ice follows table 3.7 (§3.2.6).&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Olosuhteet ja malli&lt;/b&gt;: maan vesipitoisuus (%) pienentää leikkauslujuutta (§3.2.4, kaava 3.21, taulukko 3.6); turvallinen pyöräkuorma saadaan plastisuusteoriasta (kaavat 3.10–3.16), roudassa routalaatasta (kaavat 3.22–3.23, roudan syvyys m); uppouma ja vierintävastus noudattavat kaavoja 3.17–3.20; lumensyvyys (m) antaa lumivastuksen F_S (kaava 3.5 pieni, 3.6 suuri tiheys) ja on ajokelvoton yli 30 %:ssa renkaan halkaisijasta (ketjuilla 50 %, §3.2.1); esteet (yhteenlaskettu korkeus metriä kohti, m/m) antavat kertoimen μ_o (kaava 3.4), ja korkein este (m) on ajokelvoton maavaran ylittyessä (§3.1.2); järvijää noudattaa taulukkoa 3.7 (§3.2.6).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="181"/>
-        <location filename="../algorithms/optimalroute.py" line="115"/>
-        <location filename="../algorithms/standstoroad.py" line="215"/>
+        <location filename="../algorithms/costsurface.py" line="166"/>
+        <location filename="../algorithms/route_common.py" line="57"/>
         <source>DEM (metres, projected CRS): defines the grid</source>
         <translation>Korkeusmalli (metrit, tasokoordinaatisto): määrää hilan</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="182"/>
+        <location filename="../algorithms/costsurface.py" line="167"/>
         <source>Reproject a geographic DEM to UTM</source>
         <translation>Projisoi maantieteellinen korkeusmalli UTM-tasoon</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="184"/>
-        <location filename="../algorithms/soil_params.py" line="48"/>
-        <source>Soil code raster</source>
-        <translation>Maalajikoodien rasteri</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/costsurface.py" line="185"/>
-        <location filename="../algorithms/soil_params.py" line="51"/>
-        <source>Soil polygons (instead of the raster)</source>
-        <translation>Maalajipolygonit (rasterin sijaan)</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/costsurface.py" line="187"/>
-        <location filename="../algorithms/soil_params.py" line="54"/>
-        <source>Soil code field</source>
-        <translation>Maalajikoodin kenttä</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/costsurface.py" line="189"/>
-        <location filename="../algorithms/sensitivity.py" line="126"/>
-        <location filename="../algorithms/soil_params.py" line="57"/>
-        <source>Soil table (CSV, soils.csv format; default: shipped)</source>
-        <translation>Maalajitaulukko (CSV, soils.csv-muoto; oletus: mukana tuleva)</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/costsurface.py" line="195"/>
+        <location filename="../algorithms/costsurface.py" line="174"/>
         <source>{0} raster [{1}] (overrides the value)</source>
         <translation>{0}, rasteri [{1}] (korvaa arvon)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="197"/>
+        <location filename="../algorithms/costsurface.py" line="176"/>
         <source>Snow density (eq 3.5 low: 35·h, eq 3.6 high: 60·h)</source>
         <translation>Lumen tiheys (kaava 3.5 pieni: 35·h, kaava 3.6 suuri: 60·h)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="201"/>
+        <location filename="../algorithms/costsurface.py" line="180"/>
         <location filename="../algorithms/sensitivity.py" line="139"/>
         <source>Tyre chains fitted</source>
         <translation>Rengasketjut asennettu</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="202"/>
+        <location filename="../algorithms/costsurface.py" line="181"/>
         <source>Water polygons (lakes, rivers): ice rules</source>
         <translation>Vesialueiden polygonit (järvet, joet): jään kantavuus</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="205"/>
+        <location filename="../algorithms/costsurface.py" line="184"/>
         <location filename="../algorithms/icebearing.py" line="46"/>
         <location filename="../algorithms/icebearing.py" line="46"/>
         <location filename="../algorithms/icebearing.py" line="46"/>
@@ -216,7 +200,7 @@
         <translation>Teräsjään paksuus [cm]</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="206"/>
+        <location filename="../algorithms/costsurface.py" line="185"/>
         <location filename="../algorithms/icebearing.py" line="47"/>
         <location filename="../algorithms/icebearing.py" line="47"/>
         <location filename="../algorithms/icebearing.py" line="47"/>
@@ -224,7 +208,7 @@
         <translation>Kohvajään paksuus [cm]</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="207"/>
+        <location filename="../algorithms/costsurface.py" line="186"/>
         <location filename="../algorithms/icebearing.py" line="48"/>
         <location filename="../algorithms/icebearing.py" line="48"/>
         <location filename="../algorithms/icebearing.py" line="48"/>
@@ -232,7 +216,7 @@
         <translation>Päiviä, joiden keskilämpötila on yli 0 °C</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="208"/>
+        <location filename="../algorithms/costsurface.py" line="187"/>
         <location filename="../algorithms/icebearing.py" line="49"/>
         <location filename="../algorithms/icebearing.py" line="49"/>
         <location filename="../algorithms/icebearing.py" line="49"/>
@@ -240,545 +224,478 @@
         <translation>Ilman lämpötila [°C]</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="212"/>
+        <location filename="../algorithms/costsurface.py" line="191"/>
         <source>Disadvantage / forbidden polygons</source>
         <translation>Haitta- / kieltoalueiden polygonit</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="215"/>
+        <location filename="../algorithms/costsurface.py" line="194"/>
         <source>Coefficient of disadvantage (field or expression; may use @HOUR)</source>
         <translation>Haittakerroin (kenttä tai lauseke; voi käyttää muuttujaa @HOUR)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="217"/>
+        <location filename="../algorithms/costsurface.py" line="196"/>
         <source>Hour of the day (for the disadvantage expression)</source>
         <translation>Vuorokauden tunti (haittakerroinlausekkeelle)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="220"/>
+        <location filename="../algorithms/costsurface.py" line="199"/>
         <source>Clearance polygons (gates, underpasses)</source>
         <translation>Läpikulkurajoitusten polygonit (portit, alikulut)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="222"/>
+        <location filename="../algorithms/costsurface.py" line="201"/>
         <source>Maximum passable width field [m]</source>
         <translation>Suurimman sallitun leveyden kenttä [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="225"/>
+        <location filename="../algorithms/costsurface.py" line="204"/>
         <source>Maximum passable height field [m]</source>
         <translation>Suurimman sallitun korkeuden kenttä [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="229"/>
+        <location filename="../algorithms/costsurface.py" line="208"/>
         <source>Rows per processing block (empty: automatic)</source>
         <translation>Rivejä käsittelylohkossa (tyhjä: automaattinen)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="231"/>
+        <location filename="../algorithms/costsurface.py" line="210"/>
         <source>Horizontal resistance F_b [kN]</source>
         <translation>Vaakasuora kulkuvastus F_b [kN]</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="232"/>
+        <location filename="../algorithms/costsurface.py" line="211"/>
         <source>Friction F_b / F_min</source>
         <translation>Kitka F_b / F_min</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="233"/>
+        <location filename="../algorithms/costsurface.py" line="212"/>
         <source>No-go reason codes</source>
         <translation>Ajokelvottomuuden syykoodit</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="243"/>
-        <location filename="../algorithms/soil_params.py" line="66"/>
-        <source>Give exactly one soil input: SOIL (raster) or SOIL_VECTOR (polygons).</source>
-        <translation>Anna täsmälleen yksi maalajisyöte: SOIL (rasteri) tai SOIL_VECTOR (polygonit).</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/costsurface.py" line="245"/>
-        <location filename="../algorithms/soil_params.py" line="68"/>
-        <source>SOIL_FIELD: choose the numeric soil code field of SOIL_VECTOR.</source>
-        <translation>SOIL_FIELD: valitse SOIL_VECTOR-tason numeerinen maalajikoodin kenttä.</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/costsurface.py" line="250"/>
+        <location filename="../algorithms/costsurface.py" line="224"/>
         <source>{0}: {1} must be between {2} and {3} {4}, got {5}.</source>
         <translation>{0}: arvon {1} on oltava välillä {2} … {3} {4}, annettu {5}.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="255"/>
+        <location filename="../algorithms/costsurface.py" line="229"/>
         <source>CLEARANCE: choose CLEARANCE_WIDTH_FIELD and/or CLEARANCE_HEIGHT_FIELD.</source>
         <translation>CLEARANCE: valitse CLEARANCE_WIDTH_FIELD ja/tai CLEARANCE_HEIGHT_FIELD.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="269"/>
-        <location filename="../algorithms/soil_params.py" line="82"/>
-        <source>SOIL_TABLE: {0}</source>
-        <translation>SOIL_TABLE: {0}</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/costsurface.py" line="280"/>
-        <location filename="../algorithms/optimalroute.py" line="162"/>
-        <location filename="../algorithms/soil_params.py" line="89"/>
-        <location filename="../algorithms/standstoroad.py" line="282"/>
-        <source>{0}: the raster layer could not be read.</source>
-        <translation>{0}: rasteritasoa ei voitu lukea.</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/costsurface.py" line="282"/>
-        <location filename="../algorithms/optimalroute.py" line="164"/>
-        <location filename="../algorithms/soil_params.py" line="91"/>
-        <location filename="../algorithms/standstoroad.py" line="284"/>
-        <source>{0}: only file rasters (GDAL) are supported, not '{1}'.</source>
-        <translation>{0}: vain tiedostorasterit (GDAL) ovat tuettuja, ei '{1}'.</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/costsurface.py" line="292"/>
+        <location filename="../algorithms/costsurface.py" line="246"/>
         <source>Reprojecting the geographic DEM to UTM (bilinear)…</source>
         <translation>Projisoidaan maantieteellinen korkeusmalli UTM-tasoon (bilineaarinen)…</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="299"/>
-        <location filename="../algorithms/optimalroute.py" line="221"/>
-        <location filename="../algorithms/standstoroad.py" line="311"/>
+        <location filename="../algorithms/costsurface.py" line="253"/>
+        <location filename="../algorithms/route_common.py" line="119"/>
         <source>DEM: {0}</source>
         <translation>Korkeusmalli: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="300"/>
-        <location filename="../algorithms/frostdepth.py" line="294"/>
+        <location filename="../algorithms/costsurface.py" line="254"/>
+        <location filename="../algorithms/frostdepth.py" line="276"/>
         <source>Grid: {0} × {1} cells of {2:g} × {3:g} m.</source>
         <translation>Hila: {0} × {1} solua, solukoko {2:g} × {3:g} m.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="345"/>
-        <location filename="../algorithms/costsurface.py" line="373"/>
-        <location filename="../algorithms/frostdepth.py" line="376"/>
-        <location filename="../algorithms/optimalroute.py" line="253"/>
-        <location filename="../algorithms/optimalroute.py" line="310"/>
-        <location filename="../algorithms/standstoroad.py" line="382"/>
+        <location filename="../algorithms/costsurface.py" line="295"/>
+        <location filename="../algorithms/costsurface.py" line="323"/>
+        <location filename="../algorithms/frostdepth.py" line="358"/>
+        <location filename="../algorithms/optimalroute.py" line="174"/>
+        <location filename="../algorithms/optimalroute.py" line="227"/>
+        <location filename="../algorithms/standstoroad.py" line="305"/>
         <source>Canceled: no output written.</source>
         <translation>Keskeytetty: tuloksia ei kirjoitettu.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="377"/>
+        <location filename="../algorithms/costsurface.py" line="327"/>
         <source>{0}: {1} must be between {2} and {3} {4}.</source>
         <translation>{0}: arvon {1} on oltava välillä {2} … {3} {4}.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="380"/>
+        <location filename="../algorithms/costsurface.py" line="330"/>
         <source>Soil code(s) not in the soil table {0}: {1}. Add them to a copy of soils.csv and give it as SOIL_TABLE.</source>
         <translation>Maalajikoodeja puuttuu maalajitaulukosta {0}: {1}. Lisää ne soils.csv-tiedoston kopioon ja anna se SOIL_TABLE-syötteenä.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="389"/>
+        <location filename="../algorithms/costsurface.py" line="339"/>
         <source>Reason {0} ({1}): {2} cells ({3:.1f} %)</source>
         <translation>Syy {0} ({1}): {2} solua ({3:.1f} %)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="392"/>
+        <location filename="../algorithms/costsurface.py" line="342"/>
         <source>F_min (paved road, 0.015·W) = {0:.2f} kN</source>
         <translation>F_min (päällystetty tie, 0,015·W) = {0:.2f} kN</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="394"/>
+        <location filename="../algorithms/costsurface.py" line="344"/>
         <source>Resistance F_b (kN)</source>
         <translation>Kulkuvastus F_b (kN)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="396"/>
+        <location filename="../algorithms/costsurface.py" line="346"/>
         <source>Friction F_b/F_min</source>
         <translation>Kitka F_b/F_min</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="398"/>
+        <location filename="../algorithms/costsurface.py" line="348"/>
         <source>No-go reasons</source>
         <translation>Ajokelvottomuuden syyt</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="422"/>
+        <location filename="../algorithms/costsurface.py" line="372"/>
         <source>{0}: {1} must be between {2} and {3} {4}; the raster has values from {5:g} to {6:g} (set those cells to nodata or fix them).</source>
         <translation>{0}: arvon {1} on oltava välillä {2} … {3} {4}; rasterin arvot ovat välillä {5:g} … {6:g} (aseta virheelliset solut nodata-arvoon tai korjaa ne).</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="428"/>
-        <source>{0}: the vector layer could not be read.</source>
-        <translation>{0}: vektoritasoa ei voitu lukea.</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/costsurface.py" line="430"/>
-        <source>{0}: the vector layer has no features.</source>
-        <translation>{0}: vektoritasolla ei ole kohteita.</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/costsurface.py" line="441"/>
-        <source>{0}: the vector layer has no valid CRS.</source>
-        <translation>{0}: vektoritasolla ei ole kelvollista koordinaattijärjestelmää.</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/costsurface.py" line="453"/>
-        <source>{0}: no polygon with a usable value.</source>
-        <translation>{0}: yhdelläkään polygonilla ei ole käyttökelpoista arvoa.</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/costsurface.py" line="479"/>
-        <location filename="../algorithms/soil_params.py" line="160"/>
-        <source>SOIL_FIELD: SOIL_VECTOR has no field '{0}'.</source>
-        <translation>SOIL_FIELD: SOIL_VECTOR-tasolla ei ole kenttää '{0}'.</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/costsurface.py" line="493"/>
-        <location filename="../algorithms/soil_params.py" line="174"/>
-        <source>SOIL_FIELD: non-numeric soil codes: {0}</source>
-        <translation>SOIL_FIELD: ei-numeerisia maalajikoodeja: {0}</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/costsurface.py" line="503"/>
+        <location filename="../algorithms/costsurface.py" line="389"/>
         <source>DISADVANTAGE without a coefficient: every polygon is forbidden.</source>
         <translation>DISADVANTAGE ilman haittakerrointa: jokainen polygoni on kielletty alue.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="508"/>
+        <location filename="../algorithms/costsurface.py" line="394"/>
         <source>DISADVANTAGE_FIELD: {0}</source>
         <translation>DISADVANTAGE_FIELD: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="550"/>
+        <location filename="../algorithms/costsurface.py" line="436"/>
         <source>DISADVANTAGE_FIELD: the coefficient of disadvantage must be a number 0 … ∞ (empty = forbidden): {0}</source>
         <translation>DISADVANTAGE_FIELD: haittakertoimen on oltava luku 0 … ∞ (tyhjä = kielletty): {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="561"/>
+        <location filename="../algorithms/costsurface.py" line="447"/>
         <source>{0}: CLEARANCE has no field '{1}'.</source>
         <translation>{0}: CLEARANCE-tasolla ei ole kenttää '{1}'.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="586"/>
+        <location filename="../algorithms/costsurface.py" line="472"/>
         <source>CLEARANCE: non-numeric width/height: {0}</source>
         <translation>CLEARANCE: ei-numeerinen leveys/korkeus: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="588"/>
+        <location filename="../algorithms/costsurface.py" line="474"/>
         <source>CLEARANCE: the machine ({0:g} m wide, {1:g} m high) fits every passage.</source>
         <translation>CLEARANCE: kone ({0:g} m leveä, {1:g} m korkea) mahtuu jokaisesta läpikulusta.</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="106"/>
+        <location filename="../algorithms/frostdepth.py" line="101"/>
         <source>frost,thaw,Stefan,cold content,degree hours,snow,season,weather,temperature</source>
         <translation>routa,roudan syvyys,sulaminen,Stefan,pakkassumma,astetunnit,lumi,kausi,sää,lämpötila,frost,thaw,Stefan,cold content,degree hours,snow,season,weather,temperature</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="112"/>
+        <location filename="../algorithms/frostdepth.py" line="107"/>
         <source>&lt;p&gt;Frost and thaw depth on the soil grid for one day, from the paper's Weather object (§6): Stefan's formula z = k·√F (eq 6.1, z in cm, F in °C·h, k of table 6.1 from the soil table's &lt;code&gt;stefan_k&lt;/code&gt;), the snow insulation coefficient F_mod = a·F (eq 6.2, table 6.2, linear between rows) and the thaw depth d = 1.1·√P (eq 6.3, P = positive degree-hours).&lt;/p&gt;&lt;p&gt;&lt;b&gt;Weather input&lt;/b&gt;, one of:&lt;ul&gt;&lt;li&gt;&lt;b&gt;TEMPERATURES&lt;/b&gt;: a table layer or CSV file with one row per day: date (yyyy-mm-dd), daily mean air temperature (°C) and optionally snow depth (m). Column names in DATE_FIELD, TEMP_FIELD, SNOW_FIELD (defaults date, temp_c, snow_m). Dates must be sorted and consecutive, every temperature present; empty snow cells are interpolated. &lt;b&gt;DATE&lt;/b&gt; is the day evaluated (default: the last day). Cold content F sums 24·|T| over the frost days from the first row; warm days build the thaw sum P, which frost days refreeze.&lt;/li&gt;&lt;li&gt;&lt;b&gt;COLD_CONTENT_CH&lt;/b&gt; (°C·h, bare ground) and/or a &lt;b&gt;COLD_CONTENT_RASTER&lt;/b&gt;: no thaw.&lt;/li&gt;&lt;/ul&gt;&lt;/p&gt;&lt;p&gt;&lt;b&gt;Snow&lt;/b&gt;: SNOW_DEPTH_RASTER (m, per cell) wins over the series' snow column, which wins over SNOW_DEPTH_M.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Outputs&lt;/b&gt; (float32 GeoTIFF on the soil grid, m, nodata where the soil is unknown):&lt;ul&gt;&lt;li&gt;&lt;b&gt;OUTPUT_FROST_DEPTH&lt;/b&gt;: frost that bears, for the cost surface's FROST_DEPTH_RASTER — the Stefan frost depth while the surface is frozen, 0 once the surface has thawed (a thawed, over-saturated layer on frozen ground gives no pressure-spreading plate, §6.1);&lt;/li&gt;&lt;li&gt;&lt;b&gt;OUTPUT_THAW_DEPTH&lt;/b&gt;: thawed surface layer;&lt;/li&gt;&lt;li&gt;OUTPUT_FROST_FRONT (optional): the depth of the frost front k·√F_mod whatever the thaw.&lt;/li&gt;&lt;/ul&gt;The season table (CSV) gives per soil class and day the cold content (snow-modified), frost depth (front), thaw depth, thaw sum and bearing frost; the HTML report charts it.&lt;/p&gt;&lt;p&gt;Soil: SOIL raster (its grid is used) or SOIL_VECTOR polygons + SOIL_FIELD, rasterized on GRID (e.g. the DEM of the cost surface) or at CELL_SIZE over the polygons.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Roudan ja sulamisen syvyys maalajihilalla yhtenä päivänä mallin Sää-oliosta (§6): Stefanin kaava z = k·√F (kaava 6.1, z cm, F °C·h, taulukon 6.1 k maalajitaulukon sarakkeesta &lt;code&gt;stefan_k&lt;/code&gt;), lumen eristävyyskerroin F_mod = a·F (kaava 6.2, taulukko 6.2, rivien välillä lineaarisesti) ja sulamissyvyys d = 1,1·√P (kaava 6.3, P = positiiviset astetunnit).&lt;/p&gt;&lt;p&gt;&lt;b&gt;Säätieto&lt;/b&gt;, yksi seuraavista:&lt;ul&gt;&lt;li&gt;&lt;b&gt;TEMPERATURES&lt;/b&gt;: taulukkotaso tai CSV-tiedosto, jossa on rivi päivää kohti: päivämäärä (vvvv-kk-pp), vuorokauden keskilämpötila (°C) ja valinnaisesti lumensyvyys (m). Sarakkeiden nimet annetaan parametreissa DATE_FIELD, TEMP_FIELD, SNOW_FIELD (oletukset date, temp_c, snow_m). Päivämäärien on oltava järjestyksessä ja peräkkäisiä ja jokaisen lämpötilan annettu; tyhjät lumisolut interpoloidaan. &lt;b&gt;DATE&lt;/b&gt; on arvioitava päivä (oletus: viimeinen päivä). Pakkassumma F summaa 24·|T| pakkaspäiviltä ensimmäisestä rivistä alkaen; lämpimät päivät kerryttävät sulamissummaa P, jonka pakkaspäivät jäädyttävät takaisin.&lt;/li&gt;&lt;li&gt;&lt;b&gt;COLD_CONTENT_CH&lt;/b&gt; (°C·h, paljas maa) ja/tai &lt;b&gt;COLD_CONTENT_RASTER&lt;/b&gt;: ei sulamista.&lt;/li&gt;&lt;/ul&gt;&lt;/p&gt;&lt;p&gt;&lt;b&gt;Lumi&lt;/b&gt;: SNOW_DEPTH_RASTER (m, soluittain) ohittaa sarjan lumisarakkeen, joka ohittaa arvon SNOW_DEPTH_M.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Tulokset&lt;/b&gt; (float32-GeoTIFF maalajihilalla, m, nodata missä maalaji on tuntematon):&lt;ul&gt;&lt;li&gt;&lt;b&gt;OUTPUT_FROST_DEPTH&lt;/b&gt;: kantava routa kustannuspinnan FROST_DEPTH_RASTER-syötteeksi — Stefanin roudan syvyys niin kauan kuin pinta on jäässä, 0 kun pinta on sulanut (jäätyneen maan päällä oleva sulanut, vedellä kyllästynyt kerros ei muodosta painetta jakavaa laattaa, §6.1);&lt;/li&gt;&lt;li&gt;&lt;b&gt;OUTPUT_THAW_DEPTH&lt;/b&gt;: sulanut pintakerros;&lt;/li&gt;&lt;li&gt;OUTPUT_FROST_FRONT (valinnainen): routarajan syvyys k·√F_mod sulamisesta riippumatta.&lt;/li&gt;&lt;/ul&gt;Kausitaulukko (CSV) antaa maalajiluokittain ja päivittäin pakkassumman (lumella korjattu), roudan syvyyden (routaraja), sulamissyvyyden, sulamissumman ja kantavan roudan; HTML-raportti piirtää sen kaaviona.&lt;/p&gt;&lt;p&gt;Maalaji: SOIL-rasteri (sen hilaa käytetään) tai SOIL_VECTOR-polygonit ja SOIL_FIELD, rasteroituna hilalle GRID (esim. kustannuspinnan korkeusmalli) tai solukoolla CELL_SIZE polygonien alueelle.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="151"/>
+        <location filename="../algorithms/frostdepth.py" line="138"/>
         <source>Grid raster for soil polygons (e.g. the DEM)</source>
         <translation>Hilarasteri maalajipolygoneille (esim. korkeusmalli)</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="153"/>
+        <location filename="../algorithms/frostdepth.py" line="140"/>
         <source>Cell size for soil polygons without a grid raster [m]</source>
         <translation>Solukoko maalajipolygoneille ilman hilarasteria [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="156"/>
+        <location filename="../algorithms/frostdepth.py" line="143"/>
         <source>Daily temperatures (table or CSV)</source>
         <translation>Vuorokauden lämpötilat (taulukko tai CSV)</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="158"/>
+        <location filename="../algorithms/frostdepth.py" line="145"/>
         <source>Date column</source>
         <translation>Päivämääräsarake</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="160"/>
+        <location filename="../algorithms/frostdepth.py" line="147"/>
         <source>Daily mean air temperature column [°C]</source>
         <translation>Vuorokauden keskilämpötilan sarake [°C]</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="162"/>
+        <location filename="../algorithms/frostdepth.py" line="149"/>
         <source>Snow depth column [m] (optional)</source>
         <translation>Lumensyvyyden sarake [m] (valinnainen)</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="164"/>
+        <location filename="../algorithms/frostdepth.py" line="151"/>
         <source>Day to evaluate (yyyy-mm-dd; empty: last day of the series)</source>
         <translation>Arvioitava päivä (vvvv-kk-pp; tyhjä: sarjan viimeinen päivä)</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="166"/>
+        <location filename="../algorithms/frostdepth.py" line="153"/>
         <source>Cold content F, bare ground [°C·h] (instead of temperatures)</source>
         <translation>Pakkassumma F, paljas maa [°C·h] (lämpötilojen sijaan)</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="170"/>
+        <location filename="../algorithms/frostdepth.py" line="157"/>
         <source>Cold content raster [°C·h]</source>
         <translation>Pakkassummarasteri [°C·h]</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="171"/>
+        <location filename="../algorithms/frostdepth.py" line="158"/>
         <location filename="../algorithms/sensitivity.py" line="132"/>
         <source>Snow depth [m]</source>
         <translation>Lumensyvyys [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="173"/>
+        <location filename="../algorithms/frostdepth.py" line="160"/>
         <source>Snow depth raster [m] (overrides)</source>
         <translation>Lumensyvyysrasteri [m] (ohittaa arvon)</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="175"/>
+        <location filename="../algorithms/frostdepth.py" line="162"/>
         <source>Frost depth (bearing) [m]</source>
         <translation>Roudan syvyys (kantava) [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="176"/>
-        <location filename="../algorithms/frostdepth.py" line="469"/>
+        <location filename="../algorithms/frostdepth.py" line="163"/>
+        <location filename="../algorithms/frostdepth.py" line="451"/>
         <source>Thaw depth [m]</source>
         <translation>Sulamissyvyys [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="177"/>
+        <location filename="../algorithms/frostdepth.py" line="164"/>
         <source>Frost front depth [m]</source>
         <translation>Routarajan syvyys [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="179"/>
+        <location filename="../algorithms/frostdepth.py" line="166"/>
         <source>Season table per soil class</source>
         <translation>Kausitaulukko maalajiluokittain</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="180"/>
+        <location filename="../algorithms/frostdepth.py" line="167"/>
         <location filename="../algorithms/sensitivity.py" line="160"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV-tiedostot (*.csv)</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="182"/>
-        <location filename="../algorithms/frostdepth.py" line="443"/>
-        <location filename="../algorithms/frostdepth.py" line="444"/>
+        <location filename="../algorithms/frostdepth.py" line="169"/>
+        <location filename="../algorithms/frostdepth.py" line="425"/>
+        <location filename="../algorithms/frostdepth.py" line="426"/>
         <source>Frost season report</source>
         <translation>Routakauden raportti</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="183"/>
+        <location filename="../algorithms/frostdepth.py" line="170"/>
         <location filename="../algorithms/machinereport.py" line="65"/>
         <location filename="../algorithms/sensitivity.py" line="162"/>
         <source>HTML files (*.html)</source>
         <translation>HTML-tiedostot (*.html)</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="192"/>
+        <location filename="../algorithms/frostdepth.py" line="179"/>
         <source>Give either TEMPERATURES or COLD_CONTENT_CH / COLD_CONTENT_RASTER, not both.</source>
         <translation>Anna joko TEMPERATURES tai COLD_CONTENT_CH / COLD_CONTENT_RASTER, ei molempia.</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="194"/>
+        <location filename="../algorithms/frostdepth.py" line="181"/>
         <source>Give the weather: TEMPERATURES (daily series) or COLD_CONTENT_CH / COLD_CONTENT_RASTER (°C·h).</source>
         <translation>Anna säätieto: TEMPERATURES (päivittäinen sarja) tai COLD_CONTENT_CH / COLD_CONTENT_RASTER (°C·h).</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="199"/>
+        <location filename="../algorithms/frostdepth.py" line="186"/>
         <source>COLD_CONTENT_CH must be between 0 and {0} °C·h, got {1}.</source>
         <translation>COLD_CONTENT_CH:n on oltava välillä 0 … {0} °C·h, annettu {1}.</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="204"/>
+        <location filename="../algorithms/frostdepth.py" line="191"/>
         <source>SNOW_DEPTH_M must be between 0 and {0} m, got {1}.</source>
         <translation>SNOW_DEPTH_M:n on oltava välillä 0 … {0} m, annettu {1}.</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="209"/>
-        <location filename="../algorithms/frostdepth.py" line="272"/>
+        <location filename="../algorithms/frostdepth.py" line="196"/>
+        <location filename="../algorithms/frostdepth.py" line="257"/>
         <source>DATE: {0}</source>
         <translation>DATE: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="223"/>
+        <location filename="../algorithms/frostdepth.py" line="210"/>
         <source>TEMPERATURES: the table could not be read.</source>
         <translation>TEMPERATURES: taulukkoa ei voitu lukea.</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="232"/>
+        <location filename="../algorithms/frostdepth.py" line="219"/>
         <source>{0}: TEMPERATURES has no column '{1}' (columns: {2}).</source>
         <translation>{0}: TEMPERATURES-taulukossa ei ole saraketta '{1}' (sarakkeet: {2}).</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="252"/>
+        <location filename="../algorithms/frostdepth.py" line="239"/>
         <source>TEMPERATURES ({0}): {1}</source>
         <translation>TEMPERATURES ({0}): {1}</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="253"/>
+        <location filename="../algorithms/frostdepth.py" line="240"/>
         <source>Temperature series: {0} days, {1} … {2}{3}.</source>
         <translation>Lämpötilasarja: {0} päivää, {1} … {2}{3}.</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="254"/>
+        <location filename="../algorithms/frostdepth.py" line="241"/>
         <source>, with snow depths</source>
         <translation>, lumensyvyyksineen</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="274"/>
+        <location filename="../algorithms/frostdepth.py" line="259"/>
         <source>{0}: cold content F = {1:.0f} °C·h (snow-modified {2:.0f}), thaw sum P = {3:.0f} °C·h.</source>
         <translation>{0}: pakkassumma F = {1:.0f} °C·h (lumella korjattu {2:.0f}), sulamissumma P = {3:.0f} °C·h.</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="315"/>
+        <location filename="../algorithms/frostdepth.py" line="297"/>
         <source>Snow: SNOW_DEPTH_RASTER per cell.</source>
         <translation>Lumi: SNOW_DEPTH_RASTER soluittain.</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="317"/>
+        <location filename="../algorithms/frostdepth.py" line="299"/>
         <source>Snow: the series' snow depth column, day by day.</source>
         <translation>Lumi: sarjan lumensyvyyssarake, päivä päivältä.</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="319"/>
+        <location filename="../algorithms/frostdepth.py" line="301"/>
         <source>Snow: {0:g} m everywhere.</source>
         <translation>Lumi: {0:g} m kaikkialla.</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="349"/>
+        <location filename="../algorithms/frostdepth.py" line="331"/>
         <source>COLD_CONTENT_RASTER: negative cold content; F is always ≥ 0 °C·h.</source>
         <translation>COLD_CONTENT_RASTER: negatiivinen pakkassumma; F on aina ≥ 0 °C·h.</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="355"/>
+        <location filename="../algorithms/frostdepth.py" line="337"/>
         <source>SNOW_DEPTH_RASTER: negative snow depth.</source>
         <translation>SNOW_DEPTH_RASTER: negatiivinen lumensyvyys.</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="378"/>
+        <location filename="../algorithms/frostdepth.py" line="360"/>
         <source>SOIL: soil code(s) not in the soil table {0}: {1}. Add them to a copy of soils.csv and give it as SOIL_TABLE.</source>
         <translation>SOIL: maalajikoodeja puuttuu maalajitaulukosta {0}: {1}. Lisää ne soils.csv-tiedoston kopioon ja anna se SOIL_TABLE-syötteenä.</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="383"/>
+        <location filename="../algorithms/frostdepth.py" line="365"/>
         <source>Soil code(s) {0} have no stefan_k in the soil table: their cells are nodata.</source>
         <translation>Maalajikoodeilla {0} ei ole maalajitaulukossa stefan_k-arvoa: niiden solut ovat nodata-arvoisia.</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="386"/>
+        <location filename="../algorithms/frostdepth.py" line="368"/>
         <source>No cell has a soil code: the rasters are all nodata.</source>
         <translation>Yhdelläkään solulla ei ole maalajikoodia: rasterit ovat kokonaan nodata-arvoisia.</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="387"/>
+        <location filename="../algorithms/frostdepth.py" line="369"/>
         <source>Deepest frost front {0:.2f} m, deepest thaw {1:.2f} m.</source>
         <translation>Syvin routaraja {0:.2f} m, syvin sulaminen {1:.2f} m.</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="419"/>
+        <location filename="../algorithms/frostdepth.py" line="401"/>
         <source>Frost depth (m)</source>
         <translation>Roudan syvyys (m)</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="421"/>
+        <location filename="../algorithms/frostdepth.py" line="403"/>
         <source>Thaw depth (m)</source>
         <translation>Sulamissyvyys (m)</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="424"/>
+        <location filename="../algorithms/frostdepth.py" line="406"/>
         <source>Frost front (m)</source>
         <translation>Routaraja (m)</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="446"/>
+        <location filename="../algorithms/frostdepth.py" line="428"/>
         <source>Daily series {0} … {1} ({2} days). Evaluated day {3}: cold content F = {4:.0f} °C·h, snow-modified F_mod = {5:.0f} °C·h, thaw sum P = {6:.0f} °C·h.</source>
         <translation>Päiväsarja {0} … {1} ({2} päivää). Arvioitu päivä {3}: pakkassumma F = {4:.0f} °C·h, lumella korjattu F_mod = {5:.0f} °C·h, sulamissumma P = {6:.0f} °C·h.</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="452"/>
+        <location filename="../algorithms/frostdepth.py" line="434"/>
         <source>Cold content given: F = {0:.0f} °C·h (bare ground); no thaw.</source>
         <translation>Pakkassumma annettu: F = {0:.0f} °C·h (paljas maa); ei sulamista.</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="454"/>
+        <location filename="../algorithms/frostdepth.py" line="436"/>
         <source>snow depth per cell from SNOW_DEPTH_RASTER (the table and chart use SNOW_DEPTH_M = {0:g} m)</source>
         <translation>lumensyvyys soluittain SNOW_DEPTH_RASTER-rasterista (taulukko ja kaavio käyttävät arvoa SNOW_DEPTH_M = {0:g} m)</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="455"/>
+        <location filename="../algorithms/frostdepth.py" line="437"/>
         <source>snow depth from the series, day by day</source>
         <translation>lumensyvyys sarjasta, päivä päivältä</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="456"/>
+        <location filename="../algorithms/frostdepth.py" line="438"/>
         <source>snow depth {0:g} m</source>
         <translation>lumensyvyys {0:g} m</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="457"/>
+        <location filename="../algorithms/frostdepth.py" line="439"/>
         <source>Snow</source>
         <translation>Lumi</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="458"/>
+        <location filename="../algorithms/frostdepth.py" line="440"/>
         <source>Frost depth z = k·√F_mod (eq 6.1, 6.2), thaw depth d = 1.1·√P (eq 6.3, at most z). The frost depth raster holds the bearing frost (z while the surface is frozen, 0 after the surface thaws).</source>
         <translation>Roudan syvyys z = k·√F_mod (kaavat 6.1, 6.2), sulamissyvyys d = 1,1·√P (kaava 6.3, enintään z). Roudan syvyyden rasterissa on kantava routa (z niin kauan kuin pinta on jäässä, 0 pinnan sulettua).</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="462"/>
+        <location filename="../algorithms/frostdepth.py" line="444"/>
         <source>No soil class on the grid.</source>
         <translation>Hilalla ei ole yhtään maalajiluokkaa.</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="467"/>
+        <location filename="../algorithms/frostdepth.py" line="449"/>
         <source>Evaluated day, per soil class</source>
         <translation>Arvioitu päivä maalajiluokittain</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="469"/>
+        <location filename="../algorithms/frostdepth.py" line="451"/>
         <source>Code</source>
         <translation>Koodi</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="469"/>
+        <location filename="../algorithms/frostdepth.py" line="451"/>
         <source>Soil</source>
         <translation>Maalaji</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="469"/>
+        <location filename="../algorithms/frostdepth.py" line="451"/>
         <source>Cold content F_mod [°C·h]</source>
         <translation>Pakkassumma F_mod [°C·h]</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="469"/>
+        <location filename="../algorithms/frostdepth.py" line="451"/>
         <location filename="../algorithms/sensitivity.py" line="140"/>
         <source>Frost depth [m]</source>
         <translation>Roudan syvyys [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="470"/>
+        <location filename="../algorithms/frostdepth.py" line="452"/>
         <source>Bearing frost [m]</source>
         <translation>Kantava routa [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="492"/>
+        <location filename="../algorithms/frostdepth.py" line="474"/>
         <source>frost</source>
         <translation>routa</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="494"/>
+        <location filename="../algorithms/frostdepth.py" line="476"/>
         <source>thaw</source>
         <translation>sulaminen</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="495"/>
+        <location filename="../algorithms/frostdepth.py" line="477"/>
         <source>Frost (solid) and thaw (dashed) depth through the season</source>
         <translation>Roudan (yhtenäinen viiva) ja sulamisen (katkoviiva) syvyys kauden aikana</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="496"/>
+        <location filename="../algorithms/frostdepth.py" line="478"/>
         <source>depth below ground [m]</source>
         <translation>syvyys maanpinnasta [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/frostdepth.py" line="498"/>
+        <location filename="../algorithms/frostdepth.py" line="480"/>
         <source>daily mean air temperature [°C]</source>
         <translation>vuorokauden keskilämpötila [°C]</translation>
     </message>
@@ -849,52 +766,52 @@
         <translation>{0}: arvon {1} on oltava välillä {2:g} … {3:g}, annettu {4:g}.</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="127"/>
+        <location filename="../algorithms/icebearing.py" line="125"/>
         <source>WATER: the layer could not be read.</source>
         <translation>WATER: tasoa ei voitu lukea.</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="135"/>
+        <location filename="../algorithms/icebearing.py" line="133"/>
         <source>{0}: WATER has no field '{1}'.</source>
         <translation>{0}: WATER-tasolla ei ole kenttää '{1}'.</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="153"/>
+        <location filename="../algorithms/icebearing.py" line="151"/>
         <source>{0}: feature {1}: '{2}' is not a number.</source>
         <translation>{0}: kohde {1}: '{2}' ei ole luku.</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="155"/>
+        <location filename="../algorithms/icebearing.py" line="153"/>
         <source>negative</source>
         <translation>negatiivinen</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="155"/>
+        <location filename="../algorithms/icebearing.py" line="153"/>
         <source>out of range</source>
         <translation>sallitun välin ulkopuolella</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="156"/>
+        <location filename="../algorithms/icebearing.py" line="154"/>
         <source>{0}: feature {1}: {2} {3} = {4:g} (allowed {5:g} … {6:g}).</source>
         <translation>{0}: kohde {1}: {2} {3} = {4:g} (sallittu {5:g} … {6:g}).</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="161"/>
+        <location filename="../algorithms/icebearing.py" line="159"/>
         <source>{0}: {1} feature(s) with NULL use {2} = {3:g}.</source>
         <translation>{0}: {1} kohdetta, joilla on NULL, käyttää arvoa {2} = {3:g}.</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="176"/>
+        <location filename="../algorithms/icebearing.py" line="174"/>
         <source>WATER already has a field '{0}'; rename it (the output adds {1}).</source>
         <translation>WATER-tasolla on jo kenttä '{0}'; nimeä se uudelleen (tulos lisää kentät {1}).</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="186"/>
+        <location filename="../algorithms/icebearing.py" line="184"/>
         <source>OUTPUT: the output layer could not be created.</source>
         <translation>OUTPUT: tulostasoa ei voitu luoda.</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="200"/>
+        <location filename="../algorithms/icebearing.py" line="198"/>
         <source>{0} of {1} water feature(s) carry the machine ({2:.1f} t).</source>
         <translation>{0}/{1} vesialueen kohdetta kantaa koneen ({2:.1f} t).</translation>
     </message>
@@ -1007,9 +924,8 @@
     </message>
     <message>
         <location filename="../algorithms/machine_params.py" line="184"/>
-        <location filename="../algorithms/optimalroute.py" line="172"/>
-        <location filename="../algorithms/soil_params.py" line="113"/>
-        <location filename="../algorithms/standstoroad.py" line="293"/>
+        <location filename="../algorithms/route_common.py" line="107"/>
+        <location filename="../algorithms/soil_params.py" line="102"/>
         <source>{0}: {1}</source>
         <translation>{0}: {1}</translation>
     </message>
@@ -1137,155 +1053,151 @@
         <translation>Koneen lähtötiedot</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="76"/>
+        <location filename="../algorithms/optimalroute.py" line="57"/>
         <source>route,least cost,optimal route,off-road,cost distance,anisotropic,r.walk,forwarder,harvester</source>
         <translation>reitti,edullisin reitti,optimaalinen reitti,maastoajo,kustannusetäisyys,suunnasta riippuva,kuormatraktori,hakkuukone,route,least cost,optimal route,off-road,cost distance,anisotropic,r.walk,forwarder,harvester</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="79"/>
+        <location filename="../algorithms/optimalroute.py" line="60"/>
         <source>Optimal off-road route</source>
         <translation>Optimaalinen maastoreitti</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="82"/>
+        <location filename="../algorithms/optimalroute.py" line="63"/>
         <source>&lt;p&gt;The cheapest route of the machine across the terrain (§7): every move to one of the 8 neighbours (or 16 with knight moves) is priced in its direction of travel. For a move a→b: surface distance &lt;b&gt;s = √(h² + Δz²)&lt;/b&gt; [m]; along-move slope α → slope resistance &lt;b&gt;F_G = μ_G(α)·W&lt;/b&gt; (table 3.1, gentle downhill expulsive) [kN]; &lt;b&gt;F = F_G + ½(F_b(a) + F_b(b))&lt;/b&gt;, at least F_min = 0.015·W (paved road) [kN]; &lt;b&gt;energy = s·F&lt;/b&gt; [kJ] or &lt;b&gt;time = s / v&lt;/b&gt; [s] with v = min(v_max, P_net/F) [m/s]; both multiplied by the mean coefficient of disadvantage of a and b (≥ 0.1).&lt;/p&gt;&lt;p&gt;&lt;b&gt;No-go moves&lt;/b&gt;: a lateral inclination across the move above the limit (default 8.5°) at a or at b; P_net/F below 0.1 m/s (eq 2.11); a no-go cell (resistance nodata, DEM nodata, forbidden disadvantage) at a, at b, or — for diagonal and knight moves — in a cell the move passes, so a forbidden line is never jumped.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Inputs&lt;/b&gt;: DEM in a projected CRS (metres; a geographic DEM is refused); RESISTANCE = the Cost surface output F_b [kN], nodata = no-go; optional DISADVANTAGE raster (Cost surface diagnostic, nodata = forbidden). Rasters are aligned to the DEM grid with GDAL (nearest). Start and end points in any CRS are reprojected.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Routes&lt;/b&gt;: each start gets the cheapest route to any end (one exact search from all ends over the reversed moves), or with &lt;i&gt;route to every end&lt;/i&gt; one route per start and end. OUTPUT_ROUTES attributes: start_id, end_id (feature ids), cost (kJ or s, with disadvantage), length_m (horizontal), surface_length_m, energy_kj (Σ s·F), time_s (Σ s/v), max_slope_deg (largest |α|), max_lateral_deg, mean_speed_m_s (surface length / time), status (ok/error) and message (why a start has no route: outside the DEM, on nodata, in a no-go cell, or no route possible).&lt;/p&gt;&lt;p&gt;&lt;b&gt;Rasters&lt;/b&gt;: OUTPUT_ACCUMULATED = cost of the cheapest route from each cell to the nearest end (nodata where no route); OUTPUT_BACKLINK = direction code of the first move of that route (0 E, 1 NE, 2 N, 3 NW, 4 W, 5 SW, 6 S, 7 SE; knight moves 8 ENE, 9 NNE, 10 NNW, 11 WNW, 12 WSW, 13 SSW, 14 SSE, 15 ESE; −1 at the ends and where no route).&lt;/p&gt;</source>
         <translation>&lt;p&gt;Koneen edullisin reitti maaston poikki (§7): jokainen siirtymä yhteen 8 naapurista (tai 16:sta ratsun siirroin) hinnoitellaan ajosuunnassaan. Siirtymälle a→b: pintamatka &lt;b&gt;s = √(h² + Δz²)&lt;/b&gt; [m]; kaltevuus siirtymän suunnassa α → kaltevuusvastus &lt;b&gt;F_G = μ_G(α)·W&lt;/b&gt; (taulukko 3.1, loiva alamäki työntää) [kN]; &lt;b&gt;F = F_G + ½(F_b(a) + F_b(b))&lt;/b&gt;, vähintään F_min = 0,015·W (päällystetty tie) [kN]; &lt;b&gt;energia = s·F&lt;/b&gt; [kJ] tai &lt;b&gt;aika = s / v&lt;/b&gt; [s], missä v = min(v_max, P_net/F) [m/s]; molemmat kerrotaan a:n ja b:n haittakertoimien keskiarvolla (≥ 0,1).&lt;/p&gt;&lt;p&gt;&lt;b&gt;Ajokelvottomat siirtymät&lt;/b&gt;: sivukaltevuus siirtymän poikki yli rajan (oletus 8,5°) a:ssa tai b:ssä; P_net/F alle 0,1 m/s (kaava 2.11); ajokelvoton solu (kulkuvastus nodata, korkeusmalli nodata, kielletty haitta) a:ssa, b:ssä tai — vino- ja ratsusiirroilla — solussa, jonka kautta siirtymä kulkee, joten kiellettyä viivaa ei koskaan ylitetä hypäten.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Syötteet&lt;/b&gt;: korkeusmalli tasokoordinaatistossa (metrit; maantieteellinen korkeusmalli hylätään); RESISTANCE = Kustannuspinnan tulos F_b [kN], nodata = ajokelvoton; valinnainen DISADVANTAGE-rasteri (Kustannuspinnan diagnostiikka, nodata = kielletty). Rasterit sovitetaan korkeusmallin hilaan GDALilla (lähin naapuri). Minkä tahansa koordinaattijärjestelmän lähtö- ja loppupisteet projisoidaan.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Reitit&lt;/b&gt;: jokainen lähtöpiste saa edullisimman reitin mihin tahansa loppupisteeseen (yksi tarkka haku kaikista loppupisteistä käännettyjä siirtymiä pitkin), tai valinnalla &lt;i&gt;reitti jokaiseen loppupisteeseen&lt;/i&gt; yhden reitin jokaista lähtö- ja loppupistettä kohti. OUTPUT_ROUTES-ominaisuustiedot: start_id, end_id (kohteiden id:t), cost (kJ tai s, haitta mukana), length_m (vaakapituus), surface_length_m, energy_kj (Σ s·F), time_s (Σ s/v), max_slope_deg (suurin |α|), max_lateral_deg, mean_speed_m_s (pintapituus / aika), status (ok/error) ja message (miksi lähtöpisteellä ei ole reittiä: korkeusmallin ulkopuolella, nodata-solussa, ajokelvottomassa solussa tai reitti mahdoton).&lt;/p&gt;&lt;p&gt;&lt;b&gt;Rasterit&lt;/b&gt;: OUTPUT_ACCUMULATED = kunkin solun edullisimman reitin kustannus lähimpään loppupisteeseen (nodata, jos reittiä ei ole); OUTPUT_BACKLINK = reitin ensimmäisen siirtymän suuntakoodi (0 E, 1 NE, 2 N, 3 NW, 4 W, 5 SW, 6 S, 7 SE; ratsun siirrot 8 ENE, 9 NNE, 10 NNW, 11 WNW, 12 WSW, 13 SSW, 14 SSE, 15 ESE; −1 loppupisteissä ja missä reittiä ei ole).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="117"/>
-        <location filename="../algorithms/standstoroad.py" line="217"/>
-        <source>Horizontal resistance F_b [kN] (Cost surface output; nodata = no-go)</source>
-        <translation>Vaakasuora kulkuvastus F_b [kN] (Kustannuspinnan tulos; nodata = ajokelvoton)</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/optimalroute.py" line="119"/>
+        <location filename="../algorithms/optimalroute.py" line="95"/>
         <source>Start points</source>
         <translation>Lähtöpisteet</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="121"/>
+        <location filename="../algorithms/optimalroute.py" line="97"/>
         <source>End points</source>
         <translation>Loppupisteet</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="122"/>
-        <location filename="../algorithms/standstoroad.py" line="231"/>
-        <source>Moves: 8 neighbours or 16 (with knight moves)</source>
-        <translation>Siirtymät: 8 naapuria tai 16 (ratsun siirrot mukana)</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/optimalroute.py" line="126"/>
-        <location filename="../algorithms/standstoroad.py" line="235"/>
-        <source>Cost to minimise: energy (kJ) or time (s)</source>
-        <translation>Minimoitava kustannus: energia (kJ) tai aika (s)</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/optimalroute.py" line="131"/>
-        <location filename="../algorithms/standstoroad.py" line="240"/>
-        <source>Lateral inclination limit [°] (§3.1.1)</source>
-        <translation>Sivukaltevuuden raja [°] (§3.1.1)</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/optimalroute.py" line="135"/>
+        <location filename="../algorithms/optimalroute.py" line="100"/>
         <source>Coefficient of disadvantage raster (nodata = forbidden)</source>
         <translation>Haittakerroinrasteri (nodata = kielletty)</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="137"/>
+        <location filename="../algorithms/optimalroute.py" line="102"/>
         <source>Route from every start to every end (else: to the cheapest end)</source>
         <translation>Reitti jokaisesta lähtöpisteestä jokaiseen loppupisteeseen (muuten: edullisimpaan loppupisteeseen)</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="138"/>
+        <location filename="../algorithms/optimalroute.py" line="103"/>
         <source>Optimal routes</source>
         <translation>Optimaaliset reitit</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="141"/>
-        <location filename="../algorithms/optimalroute.py" line="313"/>
+        <location filename="../algorithms/optimalroute.py" line="106"/>
+        <location filename="../algorithms/optimalroute.py" line="230"/>
         <source>Accumulated cost to the nearest end</source>
         <translation>Kertynyt kustannus lähimpään loppupisteeseen</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="143"/>
+        <location filename="../algorithms/optimalroute.py" line="108"/>
         <source>Backlink (direction of the first move)</source>
         <translation>Paluulinkki (ensimmäisen siirtymän suunta)</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="178"/>
+        <location filename="../algorithms/optimalroute.py" line="123"/>
         <source>{0}: the point layer could not be read.</source>
         <translation>{0}: pistetasoa ei voitu lukea.</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="180"/>
+        <location filename="../algorithms/optimalroute.py" line="125"/>
         <source>start</source>
         <translation>lähtöpiste</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="180"/>
+        <location filename="../algorithms/optimalroute.py" line="125"/>
         <source>end</source>
         <translation>loppupiste</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="185"/>
+        <location filename="../algorithms/optimalroute.py" line="130"/>
         <source>{0} {1} has no geometry</source>
         <translation>{0} {1}: ei geometriaa</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="191"/>
+        <location filename="../algorithms/optimalroute.py" line="134"/>
         <source>{0} {1} cannot be reprojected to the DEM CRS: {2}</source>
         <translation>{0} {1}: ei voi projisoida korkeusmallin koordinaattijärjestelmään: {2}</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="196"/>
+        <location filename="../algorithms/optimalroute.py" line="139"/>
         <source>{0} {1} is a multipoint: its first point is used.</source>
         <translation>{0} {1} on monipiste: käytetään sen ensimmäistä pistettä.</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="201"/>
+        <location filename="../algorithms/optimalroute.py" line="144"/>
         <source>{0} {1} is outside the DEM</source>
         <translation>{0} {1} on korkeusmallin ulkopuolella</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="203"/>
+        <location filename="../algorithms/optimalroute.py" line="146"/>
         <source>{0}: the layer has no features.</source>
         <translation>{0}: tasolla ei ole kohteita.</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="230"/>
+        <location filename="../algorithms/optimalroute.py" line="157"/>
         <source>Grid: {0} × {1} cells of {2:g} × {3:g} m; W = {4:.1f} kN, P_net = {5:.1f} kW, F_min = {6:.2f} kN.</source>
         <translation>Hila: {0} × {1} solua, solukoko {2:g} × {3:g} m; W = {4:.1f} kN, P_net = {5:.1f} kW, F_min = {6:.2f} kN.</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="251"/>
-        <location filename="../algorithms/optimalroute.py" line="331"/>
+        <location filename="../algorithms/optimalroute.py" line="172"/>
+        <location filename="../algorithms/optimalroute.py" line="245"/>
         <source>end {0} is {1}</source>
         <translation>loppupiste {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="289"/>
+        <location filename="../algorithms/optimalroute.py" line="206"/>
         <source>{0} of {1} routes found.</source>
         <translation>{0}/{1} reittiä löytyi.</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="315"/>
+        <location filename="../algorithms/optimalroute.py" line="232"/>
         <source>Backlink (direction code)</source>
         <translation>Paluulinkki (suuntakoodi)</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="332"/>
+        <location filename="../algorithms/optimalroute.py" line="246"/>
         <source>no usable end point: {0}</source>
         <translation>ei käyttökelpoista loppupistettä: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="333"/>
+        <location filename="../algorithms/optimalroute.py" line="247"/>
         <source>start {0}</source>
         <translation>lähtöpiste {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="336"/>
+        <location filename="../algorithms/optimalroute.py" line="250"/>
         <source>end {0}</source>
         <translation>loppupiste {0}</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/route_common.py" line="59"/>
+        <source>Horizontal resistance F_b [kN] (Cost surface output; nodata = no-go)</source>
+        <translation>Vaakasuora kulkuvastus F_b [kN] (Kustannuspinnan tulos; nodata = ajokelvoton)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/route_common.py" line="64"/>
+        <source>Moves: 8 neighbours or 16 (with knight moves)</source>
+        <translation>Siirtymät: 8 naapuria tai 16 (ratsun siirrot mukana)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/route_common.py" line="68"/>
+        <source>Cost to minimise: energy (kJ) or time (s)</source>
+        <translation>Minimoitava kustannus: energia (kJ) tai aika (s)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/route_common.py" line="73"/>
+        <source>Lateral inclination limit [°] (§3.1.1)</source>
+        <translation>Sivukaltevuuden raja [°] (§3.1.1)</translation>
     </message>
     <message>
         <location filename="../algorithms/sensitivity.py" line="58"/>
@@ -1388,6 +1300,12 @@
         <location filename="../algorithms/sensitivity.py" line="106"/>
         <source>&lt;p&gt;The table form of §7.2: for one machine and one base terrain condition (soil class from the soil table, moisture, snow, frost, slope), each chosen parameter is varied alone over ±RANGE_PCT % in STEPS steps each side (or over the values given in VALUES, e.g. &lt;code&gt;INFLATION_PRESSURE_KPA=200,300,400; SLOPE_DEG=-10,0,10&lt;/code&gt;), and the model's responses are tabulated: wheel load, contact pressure, sinkage, rolling coefficient (of the heavier bogie), safe wheel load margin (safe load / wheel load, smaller bogie value; below 1 the soil fails), F_b, speed and energy cost per 100 m on the slope (F = F_G + F_b floored at 0.015·W, v = min(v_max, P_net/F)).&lt;/p&gt;&lt;p&gt;&lt;b&gt;Elasticity&lt;/b&gt; = (Δoutput/output)/(Δinput/input) against the base (at the base row: central difference). The CSV column &lt;code&gt;elasticity&lt;/code&gt; is the cost's; elasticity_&amp;lt;output&amp;gt; columns give the others. The HTML highlights them and charts each parameter.&lt;/p&gt;&lt;p&gt;A parameter with base 0 has no ± % range: snow and frost depth then run from 0 to ½ the tyre diameter and to 0.5 m, slope from −20° to +20°; others (cohesion of a frictional soil, friction angle of a cohesive soil, load of an unloaded machine) are not used by the model there.&lt;/p&gt;</source>
         <translation>&lt;p&gt;§7.2:n taulukkomuoto: yhdelle koneelle ja yhdelle maaston perustilanteelle (maalajiluokka maalajitaulukosta, kosteus, lumi, routa, kaltevuus) kutakin valittua parametria vaihdellaan yksinään välillä ±RANGE_PCT % STEPS askeleella kumpaankin suuntaan (tai VALUES-parametrissa annetuilla arvoilla, esim. &lt;code&gt;INFLATION_PRESSURE_KPA=200,300,400; SLOPE_DEG=-10,0,10&lt;/code&gt;), ja mallin vasteet taulukoidaan: pyöräkuorma, kosketuspaine, uppouma, vierintävastuskerroin (raskaamman telin), turvallisen pyöräkuorman marginaali (turvallinen kuorma / pyöräkuorma, telien pienempi arvo; alle 1 maa pettää), F_b, nopeus ja energiakustannus 100 metriä kohti rinteessä (F = F_G + F_b, vähintään 0,015·W, v = min(v_max, P_net/F)).&lt;/p&gt;&lt;p&gt;&lt;b&gt;Jousto&lt;/b&gt; = (Δtulos/tulos)/(Δsyöte/syöte) perustilanteeseen verrattuna (perusrivillä keskeisdifferenssi). CSV-sarake &lt;code&gt;elasticity&lt;/code&gt; on kustannuksen jousto; sarakkeet elasticity_&amp;lt;output&amp;gt; antavat muiden tulosten joustot. HTML korostaa ne ja piirtää kaavion kustakin parametrista.&lt;/p&gt;&lt;p&gt;Parametrilla, jonka perusarvo on 0, ei ole ± %-väliä: lumen ja roudan syvyys vaihtelevat silloin välillä 0 … ½ renkaan halkaisijaa ja 0 … 0,5 m, kaltevuus välillä −20° … +20°; muita (kitkamaan koheesio, koheesiomaan kitkakulma, kuormaamattoman koneen kuorma) malli ei tällöin käytä.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/sensitivity.py" line="126"/>
+        <location filename="../algorithms/soil_params.py" line="56"/>
+        <source>Soil table (CSV, soils.csv format; default: shipped)</source>
+        <translation>Maalajitaulukko (CSV, soils.csv-muoto; oletus: mukana tuleva)</translation>
     </message>
     <message>
         <location filename="../algorithms/sensitivity.py" line="127"/>
@@ -1520,289 +1438,328 @@
         <translation>Kustannuksen jousto</translation>
     </message>
     <message>
-        <location filename="../algorithms/soil_params.py" line="107"/>
+        <location filename="../algorithms/soil_params.py" line="47"/>
+        <source>Soil code raster</source>
+        <translation>Maalajikoodien rasteri</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/soil_params.py" line="50"/>
+        <source>Soil polygons (instead of the raster)</source>
+        <translation>Maalajipolygonit (rasterin sijaan)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/soil_params.py" line="53"/>
+        <source>Soil code field</source>
+        <translation>Maalajikoodin kenttä</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/soil_params.py" line="65"/>
+        <source>Give exactly one soil input: SOIL (raster) or SOIL_VECTOR (polygons).</source>
+        <translation>Anna täsmälleen yksi maalajisyöte: SOIL (rasteri) tai SOIL_VECTOR (polygonit).</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/soil_params.py" line="67"/>
+        <source>SOIL_FIELD: choose the numeric soil code field of SOIL_VECTOR.</source>
+        <translation>SOIL_FIELD: valitse SOIL_VECTOR-tason numeerinen maalajikoodin kenttä.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/soil_params.py" line="81"/>
+        <source>SOIL_TABLE: {0}</source>
+        <translation>SOIL_TABLE: {0}</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/soil_params.py" line="96"/>
         <source>SOIL: {0}</source>
         <translation>SOIL: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/soil_params.py" line="116"/>
-        <location filename="../algorithms/soil_params.py" line="156"/>
+        <location filename="../algorithms/soil_params.py" line="105"/>
         <source>SOIL_VECTOR: the vector layer could not be read.</source>
         <translation>SOIL_VECTOR: vektoritasoa ei voitu lukea.</translation>
     </message>
     <message>
-        <location filename="../algorithms/soil_params.py" line="119"/>
+        <location filename="../algorithms/soil_params.py" line="108"/>
         <source>SOIL_VECTOR: the vector layer has no valid CRS.</source>
         <translation>SOIL_VECTOR: vektoritasolla ei ole kelvollista koordinaattijärjestelmää.</translation>
     </message>
     <message>
-        <location filename="../algorithms/soil_params.py" line="121"/>
+        <location filename="../algorithms/soil_params.py" line="110"/>
         <source>SOIL_VECTOR is in a geographic CRS ({0}, degrees): reproject it to a projected CRS (metres) or give a grid raster.</source>
         <translation>SOIL_VECTOR on maantieteellisessä koordinaattijärjestelmässä ({0}, asteina): projisoi se tasokoordinaatistoon (metrit) tai anna hilarasteri.</translation>
     </message>
     <message>
-        <location filename="../algorithms/soil_params.py" line="124"/>
+        <location filename="../algorithms/soil_params.py" line="113"/>
         <source>CELL_SIZE must be &gt; 0 m, got {0}.</source>
         <translation>CELL_SIZE:n on oltava &gt; 0 m, annettu {0}.</translation>
     </message>
     <message>
-        <location filename="../algorithms/soil_params.py" line="127"/>
+        <location filename="../algorithms/soil_params.py" line="116"/>
         <source>SOIL_VECTOR: the vector layer has no features.</source>
         <translation>SOIL_VECTOR: vektoritasolla ei ole kohteita.</translation>
     </message>
     <message>
-        <location filename="../algorithms/soil_params.py" line="176"/>
+        <location filename="../algorithms/soil_params.py" line="147"/>
+        <source>SOIL_FIELD: SOIL_VECTOR has no field '{0}'.</source>
+        <translation>SOIL_FIELD: SOIL_VECTOR-tasolla ei ole kenttää '{0}'.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/soil_params.py" line="161"/>
+        <source>SOIL_FIELD: non-numeric soil codes: {0}</source>
+        <translation>SOIL_FIELD: ei-numeerisia maalajikoodeja: {0}</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/soil_params.py" line="162"/>
         <source>SOIL_VECTOR: no polygon with a soil code.</source>
         <translation>SOIL_VECTOR: yhdelläkään polygonilla ei ole maalajikoodia.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="169"/>
+        <location filename="../algorithms/standstoroad.py" line="151"/>
         <source>stands,forwarding,forwarding distance,landing,roadside,road,forest,haulage,route,least cost</source>
         <translation>kuvio,metsikkökuvio,lähikuljetus,kuljetusmatka,varastopaikka,tienvarsi,tie,metsä,reitti,stands,forwarding,forwarding distance,landing,roadside,road,forest,haulage,route,least cost</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="172"/>
+        <location filename="../algorithms/standstoroad.py" line="154"/>
         <source>Stands to road (forwarding routes and landings)</source>
         <translation>Kuviolta tielle (kuljetusreitit ja varastopaikat)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="175"/>
+        <location filename="../algorithms/standstoroad.py" line="157"/>
         <source>&lt;p&gt;For every tree stand (§4) the cheapest off-road route of the machine from the stand's haulage centre to the nearest reachable road cell (§5), on the cost surface of §7: moves priced by the route model of &lt;i&gt;Optimal route&lt;/i&gt; (slope resistance of table 3.1 in the direction of travel, F_b of the cells, lateral-inclination and power go/no-go per move).&lt;/p&gt;&lt;p&gt;One multi-source search runs from all road cells on the reversed graph, so each stand's cost is exact for travel &lt;b&gt;from the stand to the road&lt;/b&gt;, and the run time hardly grows with the number of stands.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Inputs&lt;/b&gt;: stand polygons (optional id field and volume/weight field), road lines with an optional filter expression for the roads that can take a landing (e.g. &lt;code&gt;"road_class" &amp;gt;= 5&lt;/code&gt;), the DEM (projected CRS), the RESISTANCE raster of &lt;i&gt;Cost surface&lt;/i&gt; (F_b, kN; nodata = no-go) and optionally its coefficient of disadvantage raster and its reason raster (to say why a stand's centre is no-go). The graphical-modeller model &lt;i&gt;Stands to road with season&lt;/i&gt; chains frost depth → cost surface → this algorithm.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Haulage centre&lt;/b&gt;: the polygon centroid (may fall outside a concave stand), a point guaranteed on the polygon, or the mean of the stand's cells weighted by the VOLUME_RASTER (m³/ha) — by cell area, i.e. the mean of the cell centres, when no volume raster is given.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Outputs&lt;/b&gt;: routes (one line per reachable stand, with the attributes of &lt;i&gt;Optimal route&lt;/i&gt;), the stands with forwarding distance (horizontal route length, m), surface distance, cost, energy, time, reachable yes/no and the reason, and the landings (one point per road cell that receives stands, with the number of stands, their ids, their summed weight and the road's attributes). Invalid geometries are repaired; multipart stands are one stand.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Jokaiselle metsikkökuviolle (§4) koneen edullisin maastoreitti kuvion kuljetuskeskipisteestä lähimpään saavutettavaan tiesoluun (§5) §7:n kustannuspinnalla: siirtymät hinnoitellaan &lt;i&gt;Optimaalisen reitin&lt;/i&gt; reittimallilla (taulukon 3.1 kaltevuusvastus ajosuunnassa, solujen F_b, sivukaltevuuden ja tehon ajettavuusehdot siirtymittäin).&lt;/p&gt;&lt;p&gt;Yksi monilähdehaku lähtee kaikista tiesoluista käännetyssä verkossa, joten kunkin kuvion kustannus on tarkka ajolle &lt;b&gt;kuviolta tielle&lt;/b&gt;, eikä ajoaika juuri kasva kuvioiden määrän mukana.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Syötteet&lt;/b&gt;: kuviopolygonit (valinnainen tunnuskenttä ja tilavuus-/painokenttä), tieviivat ja valinnainen suodatinlauseke teille, joille voi tehdä varastopaikan (esim. &lt;code&gt;"road_class" &amp;gt;= 5&lt;/code&gt;), korkeusmalli (tasokoordinaatisto), &lt;i&gt;Kustannuspinnan&lt;/i&gt; RESISTANCE-rasteri (F_b, kN; nodata = ajokelvoton) ja valinnaisesti sen haittakerroinrasteri ja syyrasteri (kertomaan, miksi kuvion keskipiste on ajokelvoton). Graafisen mallintajan malli &lt;i&gt;Stands to road with season&lt;/i&gt; ketjuttaa roudan syvyys → kustannuspinta → tämä algoritmi.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Kuljetuskeskipiste&lt;/b&gt;: polygonin painopiste (voi osua koveran kuvion ulkopuolelle), polygonin sisällä varmasti oleva piste tai kuvion solujen keskiarvo VOLUME_RASTER-rasterin (m³/ha) tilavuuksilla painotettuna — ilman tilavuusrasteria solujen pinta-alalla eli solujen keskipisteiden keskiarvo.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Tulokset&lt;/b&gt;: reitit (yksi viiva saavutettavaa kuviota kohti &lt;i&gt;Optimaalisen reitin&lt;/i&gt; ominaisuustiedoin), kuviot kuljetusmatkoineen (reitin vaakapituus, m), pintamatka, kustannus, energia, aika, saavutettavuus kyllä/ei ja syy, sekä varastopaikat (yksi piste jokaista kuvioita vastaanottavaa tiesolua kohti: kuvioiden määrä, niiden tunnukset, yhteenlaskettu paino ja tien ominaisuustiedot). Virheelliset geometriat korjataan; moniosainen kuvio on yksi kuvio.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="203"/>
+        <location filename="../algorithms/standstoroad.py" line="184"/>
         <source>Tree stands (polygons)</source>
         <translation>Metsikkökuviot (polygonit)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="205"/>
+        <location filename="../algorithms/standstoroad.py" line="186"/>
         <source>Stand id field (empty: feature id)</source>
         <translation>Kuviotunnuksen kenttä (tyhjä: kohteen id)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="208"/>
+        <location filename="../algorithms/standstoroad.py" line="189"/>
         <source>Volume / weight field (e.g. m³), summed per landing</source>
         <translation>Tilavuus- / painokenttä (esim. m³), summataan varastopaikoittain</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="211"/>
+        <location filename="../algorithms/standstoroad.py" line="192"/>
         <source>Roads (lines)</source>
         <translation>Tiet (viivat)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="213"/>
+        <location filename="../algorithms/standstoroad.py" line="194"/>
         <source>Roads that can take a landing (filter expression; empty: all)</source>
         <translation>Tiet, joille voi tehdä varastopaikan (suodatinlauseke; tyhjä: kaikki)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="219"/>
+        <location filename="../algorithms/standstoroad.py" line="198"/>
         <source>Coefficient of disadvantage raster (Cost surface output; nodata = forbidden)</source>
         <translation>Haittakerroinrasteri (Kustannuspinnan tulos; nodata = kielletty)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="221"/>
+        <location filename="../algorithms/standstoroad.py" line="201"/>
         <source>No-go reason raster (Cost surface output, for messages)</source>
         <translation>Ajokelvottomuuden syyrasteri (Kustannuspinnan tulos, ilmoituksia varten)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="226"/>
+        <location filename="../algorithms/standstoroad.py" line="203"/>
         <source>Growing stock raster [m³/ha] (for the volume-weighted centre)</source>
         <translation>Puustotilavuusrasteri [m³/ha] (tilavuuspainotettua keskipistettä varten)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="227"/>
+        <location filename="../algorithms/standstoroad.py" line="204"/>
         <source>Haulage centre of a stand</source>
         <translation>Kuvion kuljetuskeskipiste</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="244"/>
+        <location filename="../algorithms/standstoroad.py" line="210"/>
         <source>Forwarding routes</source>
         <translation>Kuljetusreitit</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="246"/>
+        <location filename="../algorithms/standstoroad.py" line="212"/>
         <source>Stands with forwarding distance</source>
         <translation>Kuviot kuljetusmatkoineen</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="248"/>
+        <location filename="../algorithms/standstoroad.py" line="214"/>
         <source>Landings</source>
         <translation>Varastopaikat</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="249"/>
+        <location filename="../algorithms/standstoroad.py" line="215"/>
         <source>Number of stands</source>
         <translation>Kuvioiden määrä</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="250"/>
+        <location filename="../algorithms/standstoroad.py" line="216"/>
         <source>Number of stands with a route</source>
         <translation>Kuvioita, joilla on reitti</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="252"/>
+        <location filename="../algorithms/standstoroad.py" line="218"/>
         <source>Mean forwarding distance of the reachable stands [m]</source>
         <translation>Saavutettavien kuvioiden keskimääräinen kuljetusmatka [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="253"/>
+        <location filename="../algorithms/standstoroad.py" line="219"/>
         <source>Mean one-way driving time [s]</source>
         <translation>Keskimääräinen yhdensuuntainen ajoaika [s]</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="255"/>
+        <location filename="../algorithms/standstoroad.py" line="221"/>
         <source>Weight-weighted mean forwarding distance [m]</source>
         <translation>Painolla painotettu keskimääräinen kuljetusmatka [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="265"/>
+        <location filename="../algorithms/standstoroad.py" line="231"/>
         <source>ROAD_FILTER: {0}</source>
         <translation>ROAD_FILTER: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="339"/>
+        <location filename="../algorithms/standstoroad.py" line="262"/>
         <source>{0} road cells on the DEM grid, {1} of them passable (landing candidates).</source>
         <translation>Korkeusmallin hilalla {0} tiesolua, joista {1} ajettavia (varastopaikkaehdokkaita).</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="359"/>
+        <location filename="../algorithms/standstoroad.py" line="282"/>
         <source>haulage centre outside the DEM</source>
         <translation>kuljetuskeskipiste korkeusmallin ulkopuolella</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="365"/>
+        <location filename="../algorithms/standstoroad.py" line="288"/>
         <source>haulage centre {0}</source>
         <translation>kuljetuskeskipiste: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="370"/>
+        <location filename="../algorithms/standstoroad.py" line="293"/>
         <source>no road cell within the DEM</source>
         <translation>korkeusmallin alueella ei ole tiesolua</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="371"/>
+        <location filename="../algorithms/standstoroad.py" line="294"/>
         <source>every road cell is no-go in the cost surface</source>
         <translation>jokainen tiesolu on kustannuspinnassa ajokelvoton</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="377"/>
+        <location filename="../algorithms/standstoroad.py" line="300"/>
         <source>Accumulating the cost to the roads from {0} road cells ({1} neighbours, {2})…</source>
         <translation>Kerrytetään kustannusta teille {0} tiesolusta ({1} naapuria, {2})…</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="390"/>
+        <location filename="../algorithms/standstoroad.py" line="313"/>
         <source>no passable route to any road: the stand is cut off by no-go terrain</source>
         <translation>ei ajettavaa reittiä millekään tielle: ajokelvoton maasto eristää kuvion</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="418"/>
+        <location filename="../algorithms/standstoroad.py" line="341"/>
         <source>{0} of {1} stands reach a road; mean forwarding distance {2:.0f} m; {3} landings.</source>
         <translation>{0}/{1} kuviota pääsee tielle; keskimääräinen kuljetusmatka {2:.0f} m; {3} varastopaikkaa.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="422"/>
+        <location filename="../algorithms/standstoroad.py" line="345"/>
         <source>Stand {0}: not reachable — {1}</source>
         <translation>Kuvio {0}: ei saavutettavissa — {1}</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="430"/>
+        <location filename="../algorithms/standstoroad.py" line="353"/>
         <source>ROADS: the vector layer could not be read.</source>
         <translation>ROADS: vektoritasoa ei voitu lukea.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="432"/>
+        <location filename="../algorithms/standstoroad.py" line="355"/>
         <source>ROADS: the vector layer has no valid CRS.</source>
         <translation>ROADS: vektoritasolla ei ole kelvollista koordinaattijärjestelmää.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="452"/>
+        <location filename="../algorithms/standstoroad.py" line="373"/>
         <source>ROADS: feature {0} cannot be reprojected to the DEM CRS: {1}</source>
         <translation>ROADS: kohdetta {0} ei voi projisoida korkeusmallin koordinaattijärjestelmään: {1}</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="456"/>
+        <location filename="../algorithms/standstoroad.py" line="377"/>
         <source>ROADS: the filter {0} selects no road (of {1} features). Loosen the expression.</source>
         <translation>ROADS: suodatin {0} ei valitse yhtään tietä ({1} kohteesta). Väljennä lauseketta.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="458"/>
+        <location filename="../algorithms/standstoroad.py" line="379"/>
         <source>ROADS: the layer has no road lines.</source>
         <translation>ROADS: tasolla ei ole tieviivoja.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="478"/>
-        <location filename="../algorithms/standstoroad.py" line="481"/>
+        <location filename="../algorithms/standstoroad.py" line="388"/>
+        <location filename="../algorithms/standstoroad.py" line="391"/>
         <source>ROADS: no road lies within the DEM (check the layers' extents and CRS).</source>
         <translation>ROADS: yksikään tie ei ole korkeusmallin alueella (tarkista tasojen laajuudet ja koordinaattijärjestelmät).</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="488"/>
+        <location filename="../algorithms/standstoroad.py" line="398"/>
         <source>STANDS: the vector layer could not be read.</source>
         <translation>STANDS: vektoritasoa ei voitu lukea.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="490"/>
+        <location filename="../algorithms/standstoroad.py" line="400"/>
         <source>STANDS: the vector layer has no valid CRS.</source>
         <translation>STANDS: vektoritasolla ei ole kelvollista koordinaattijärjestelmää.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="497"/>
+        <location filename="../algorithms/standstoroad.py" line="407"/>
         <source>STAND_ID_FIELD: STANDS has no field '{0}'.</source>
         <translation>STAND_ID_FIELD: STANDS-tasolla ei ole kenttää '{0}'.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="502"/>
+        <location filename="../algorithms/standstoroad.py" line="412"/>
         <source>WEIGHT_FIELD: STANDS has no field '{0}'.</source>
         <translation>WEIGHT_FIELD: STANDS-tasolla ei ole kenttää '{0}'.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="519"/>
+        <location filename="../algorithms/standstoroad.py" line="429"/>
         <source>the stand has no geometry</source>
         <translation>kuviolla ei ole geometriaa</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="526"/>
+        <location filename="../algorithms/standstoroad.py" line="434"/>
         <source>cannot reproject the stand to the DEM CRS: {0}</source>
         <translation>kuviota ei voi projisoida korkeusmallin koordinaattijärjestelmään: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="534"/>
+        <location filename="../algorithms/standstoroad.py" line="442"/>
         <source>invalid geometry that cannot be repaired</source>
         <translation>virheellinen geometria, jota ei voi korjata</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="537"/>
+        <location filename="../algorithms/standstoroad.py" line="445"/>
         <source>Stand {0}: invalid geometry repaired (makeValid).</source>
         <translation>Kuvio {0}: virheellinen geometria korjattu (makeValid).</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="542"/>
+        <location filename="../algorithms/standstoroad.py" line="450"/>
         <source>STANDS: the layer has no features.</source>
         <translation>STANDS: tasolla ei ole kohteita.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="586"/>
+        <location filename="../algorithms/standstoroad.py" line="480"/>
         <source>CENTRE volume_weighted without VOLUME_RASTER: the cells are weighted by area.</source>
         <translation>CENTRE volume_weighted ilman VOLUME_RASTER-rasteria: solut painotetaan pinta-alalla.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="594"/>
+        <location filename="../algorithms/standstoroad.py" line="488"/>
         <source>Stand {0}: no weighted cell centre inside; using a point on its surface.</source>
         <translation>Kuvio {0}: painotettu keskipiste ei ole kuvion sisällä; käytetään kuvion pinnalla olevaa pistettä.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="712"/>
+        <location filename="../algorithms/standstoroad.py" line="598"/>
         <source>forwarding distance {0}–{1} m</source>
         <translation>kuljetusmatka {0}–{1} m</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="712"/>
+        <location filename="../algorithms/standstoroad.py" line="598"/>
         <source>forwarding distance ≥ {0} m</source>
         <translation>kuljetusmatka ≥ {0} m</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="720"/>
+        <location filename="../algorithms/standstoroad.py" line="606"/>
         <source>no route to a road</source>
         <translation>ei reittiä tielle</translation>
     </message>
@@ -1820,6 +1777,26 @@
         <location filename="../algorithms/styling.py" line="112"/>
         <source>tyre chains needed</source>
         <translation>rengasketjut tarvitaan</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/vector_io.py" line="23"/>
+        <source>{0}: the vector layer could not be read.</source>
+        <translation>{0}: vektoritasoa ei voitu lukea.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/vector_io.py" line="25"/>
+        <source>{0}: the vector layer has no features.</source>
+        <translation>{0}: vektoritasolla ei ole kohteita.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/vector_io.py" line="64"/>
+        <source>{0}: the vector layer has no valid CRS.</source>
+        <translation>{0}: vektoritasolla ei ole kelvollista koordinaattijärjestelmää.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/vector_io.py" line="76"/>
+        <source>{0}: no polygon with a usable value.</source>
+        <translation>{0}: yhdelläkään polygonilla ei ole käyttökelpoista arvoa.</translation>
     </message>
     <message>
         <location filename="../model/reasons.py" line="21"/>
