@@ -6,7 +6,7 @@ B*' × L*' = (B* + 2·d·tanβ) × (L* + 2·d·tanβ).  The frozen safe wheel lo
 K × eq 3.10 with K = B*'L*'/(B*L*) (3.22) and N_c of eq 3.23.  tanβ is 0.9 in peat,
 1.0 in mineral soils (the soil table's ``tan_beta`` column, defaults from parameters).
 
-Frozen frictional soils (a modelling choice, docs/model-terrain.md): the paper applies
+Frozen frictional soils (a modelling choice, docs/model.md): the paper applies
 Onninen's formula to all soils; eq 3.10 for a frictional soil has only its Nγ term (the
 Nc term vanishes with c = 0), so a frozen frictional soil gets K × eq 3.11 — the
 spreading plate multiplies the unfrozen capacity.  A frictional row with a cohesion

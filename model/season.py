@@ -7,7 +7,7 @@ one day for arrays of cells.  No physics is re-derived here: every depth comes f
 :func:`model.weather.season_arrays`, :func:`~model.weather.stefan_frost_depth_cm`,
 :func:`~model.weather.snow_insulation_coeff` and :func:`~model.weather.thaw_depth_cm`.
 
-Series rules (docs/model-weather-alg.md):
+Series rules (docs/model.md):
 
 * one row per day, dates strictly increasing and **consecutive** (a missing day is a
   missing temperature: the cold content would be wrong), no duplicates;
