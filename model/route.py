@@ -776,7 +776,7 @@ def _sub_surface(s: RouteSurface, r0: int, r1: int, c0: int, c1: int) -> RouteSu
     the whole surface, so every move inside the window costs exactly what it costs in the
     whole grid (a window cut from the DEM would change them at its border)."""
     def cut(a):
-        return np.ascontiguousarray(a[r0:r1, c0:c1])
+        return None if a is None else np.ascontiguousarray(a[r0:r1, c0:c1])
 
     sub = RouteSurface(
         dem=cut(s.dem), resistance_kn=cut(s.resistance_kn), disadvantage=cut(s.disadvantage),
