@@ -258,6 +258,12 @@ def main():
         "(the machine is shared: other processes may have used a core meanwhile; ours and r.walk ran "
         "interleaved in the same invocation, so both saw the same conditions).",
         "",
+        "What the numbers measure: the numba engine fills the row-major move-cost table in parallel (both cores) "
+        "and runs Dinitz's bucket algorithm over it (docs/model-route.md, Engines); point to point searches "
+        "windows around start and end (exact by the window exit bound). Large arrays are allocated without "
+        "transparent-hugepage advice: on this machine (a VM with THP defrag = madvise) first touch of huge pages "
+        "cost up to ~3.7 s/GB against ~0.2–0.4 s/GB for plain pages.",
+        "",
         "| job | neighbours | ours median (s) | ours peak RSS (MB) | r.walk median (s) | ratio | r.walk RSS (MB) |",
         "|---|---|---|---|---|---|---|",
     ]
