@@ -173,7 +173,10 @@ class OptimalRouteAlgorithm(TerrainMobilityAlgorithm):
         if feedback.isCanceled():
             self.fail(tr("Canceled: no output written."))
 
-        routes, acc = mroute.routes_to_nearest_end(surface, start_cells, end_cells)
+        # The accumulated-cost and backlink rasters need the whole grid searched.
+        want_rasters = any(self.parameterAsOutputLayer(parameters, name, context)
+                           for name in (OUTPUT_ACCUMULATED, OUTPUT_BACKLINK))
+        routes, acc = mroute.routes_to_nearest_end(surface, start_cells, end_cells, full=bool(want_rasters))
         feedback.setProgress(70)
         if every:
             routes = mroute.routes_to_every_end(surface, start_cells, end_cells)

@@ -1,7 +1,7 @@
 """Optional numba kernels of the route solver (model/route.py): shortest paths on the implicit grid.
 
 No graph is built.  Move costs follow exactly the formulas of
-:func:`model.route.evaluate_moves` (docs/model-route.md): either all of them first, in
+:func:`model.route.evaluate_moves` (docs/model.md): either all of them first, in
 parallel, into a row-major table (:func:`_precompute_rowmajor`) searched with Dinitz's
 bucket algorithm (:func:`_dinitz`), or on the fly once per directed edge in a radix-heap
 Dijkstra (:func:`_dijkstra`; exact, monotone; also the fallback over the table).

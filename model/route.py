@@ -3,7 +3,7 @@
 The grid is a directed graph: every cell is a node, every move a→b to one of the 8 (or
 16, with knight moves) neighbours an edge whose cost depends on its direction.
 
-Move model (seed-notes 7 and 9; formulas in docs/model-route.md), for a→b:
+Move model (seed-notes 7 and 9; formulas in docs/model.md), for a→b:
 
 * horizontal length h from the cell sizes, Δz = z_b − z_a, surface distance s = √(h² + Δz²);
 * along-move slope α = atan(Δz / h) (uphill positive) → F_G = μ_G(α)·W, table 3.1;
@@ -936,12 +936,15 @@ def route_point_to_point(surface: RouteSurface, start, end, *, engine: str = "au
     return Route(0, 0, path, stats)
 
 
-def routes_to_nearest_end(surface: RouteSurface, starts, ends, *, engine: str = "auto"):
+def routes_to_nearest_end(surface: RouteSurface, starts, ends, *, engine: str = "auto", full: bool = False):
     """Each start's cheapest route to any end: ONE reverse multi-source search from the ends.
 
-    Exact on the directed graph: the reverse search prices the move a→b when it expands
+    Exact on the directed grid: the reverse search prices the move a→b when it expands
     a from b, so cost[a] is the cheapest a→…→end.  Returns (routes, accumulation); the
-    accumulation's cost is "cost from this cell to the nearest end".
+    accumulation's cost is "cost from this cell to the nearest end".  With ``full`` the
+    search covers the whole grid (for an accumulated-cost raster); otherwise it stops once
+    every start is settled.  Both use the move-cost table and the bucket kernel where the
+    table fits in memory (on big grids the on-the-fly heap is much slower).
     """
     starts = [tuple(map(int, p)) for p in starts]
     ends = [tuple(map(int, p)) for p in ends]
@@ -953,7 +956,8 @@ def routes_to_nearest_end(surface: RouteSurface, starts, ends, *, engine: str = 
         msg = "no usable end point: " + "; ".join(b for b in end_bad if b) if ends else "no end points"
         return [_fail(i, -1, msg) for i in range(len(starts))], None
     targets = [s for s, b in zip(starts, start_bad) if b is None]
-    acc = accumulate(surface, good_ends, reverse=True, targets=targets or None, engine=engine)
+    acc = accumulate(surface, good_ends, reverse=True, targets=None if full else (targets or None),
+                     engine=engine, table=True)
     end_of = {e: j for j, e in reversed(list(enumerate(ends)))}
     for i, st in enumerate(starts):
         if start_bad[i]:
@@ -981,7 +985,7 @@ def routes_to_every_end(surface: RouteSurface, starts, ends, *, engine: str = "a
     for j, e in enumerate(ends):
         if end_bad[j] or not targets:
             continue
-        acc = accumulate(surface, [e], reverse=True, targets=targets, engine=engine)
+        acc = accumulate(surface, [e], reverse=True, targets=targets, engine=engine, table=True)
         for i, st in enumerate(starts):
             if start_bad[i]:
                 continue

@@ -109,6 +109,11 @@ def test_route_equals_model_and_avoids_the_wall(run_alg, rasters):
     acc, acc_nd = rio.read_full(out["OUTPUT_ACCUMULATED"])
     assert acc[starts[0]] == pytest.approx(ref.cost, rel=1e-9)
     assert acc[ends[0]] == 0.0 and acc_nd[0:24, 20].all()
+    # the raster covers the whole reachable grid, not only the cells settled before the start
+    full = mroute.accumulate(model_surface(rasters), ends, reverse=True)
+    reach = np.isfinite(full.cost)
+    assert (~acc_nd == reach).all()
+    assert np.allclose(acc[reach], full.cost[reach], rtol=1e-9)
     back, back_nd = rio.read_full(out["OUTPUT_BACKLINK"])
     assert back_nd[ends[0]] and set(np.unique(back[~back_nd])) <= set(range(16))
 
