@@ -1,6 +1,6 @@
 """Benchmark of the route solver against GRASS r.walk (issue 5 item 6).
 
-    .venv/bin/python bench/bench_route.py [--runs 3] [--out docs/benchmarks-route.md]
+    .venv/bin/python bench/bench_route.py [--runs 3] [--out docs/benchmarks/route.md]
 
 The shared DEM (srtm_bigtujunga30m_utm11.tif, 1197×643, 30 m) is upsampled with GDAL warp
 (bilinear, Float32) to 4788×2572 = 12.3 Mcells (7.5 m) in a temporary directory.  Every
@@ -191,7 +191,7 @@ def _previous_results(out: Path) -> str:
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs", type=int, default=3)
-    ap.add_argument("--out", default=str(ROOT / "docs" / "benchmarks-route.md"))
+    ap.add_argument("--out", default=str(ROOT / "docs" / "benchmarks" / "route.md"))
     ap.add_argument("--worker", choices=["full", "p2p", "compile"])
     ap.add_argument("--dem")
     ap.add_argument("--nb", type=int, default=8)
@@ -259,7 +259,7 @@ def main():
         "interleaved in the same invocation, so both saw the same conditions).",
         "",
         "What the numbers measure: the numba engine fills the row-major move-cost table in parallel (both cores) "
-        "and runs Dinitz's bucket algorithm over it (docs/model-route.md, Engines); point to point searches "
+        "and runs Dinitz's bucket algorithm over it (docs/model.md, Engines); point to point searches "
         "windows around start and end (exact by the window exit bound). Large arrays are allocated without "
         "transparent-hugepage advice: on this machine (a VM with THP defrag = madvise) first touch of huge pages "
         "cost up to ~3.7 s/GB against ~0.2–0.4 s/GB for plain pages.",

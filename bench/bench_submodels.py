@@ -1,7 +1,7 @@
 """Time each terrain/weather sub-model and horizontal_resistance on a 1000×1000 block.
 
 Run:  .venv/bin/python bench/bench_submodels.py
-Prints a markdown table (median of 5 runs) and writes it to docs/benchmarks-submodels.md.
+Prints a markdown table (median of 5 runs) and writes it to docs/benchmarks/submodels.md.
 No asserts: speed is measured here, not tested.
 """
 
@@ -117,7 +117,7 @@ def main():
     ]
     text = "\n".join(lines) + "\n"
     print(text)
-    out = ROOT / "docs" / "benchmarks-submodels.md"
+    out = ROOT / "docs" / "benchmarks" / "submodels.md"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text("# Benchmarks: terrain and weather sub-models\n\n" + text, encoding="utf-8")
 

@@ -103,7 +103,7 @@ def _plain_pages():
     """Allocate without numpy's transparent-hugepage advice (madvise) meanwhile.
 
     The solver's large arrays are touched once and then accessed at random; measured on
-    the benchmark machine (docs/benchmarks-route.md), huge-page faults with the kernel's
+    the benchmark machine (docs/benchmarks/route.md), huge-page faults with the kernel's
     defrag=madvise (direct compaction) made first touch up to ~10× slower and the whole
     job ~40 % slower.  The advice is restored afterwards (it only affects performance)."""
     setter = getattr(np.core.multiarray, "_set_madvise_hugepage", None)
