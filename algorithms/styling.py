@@ -14,7 +14,10 @@ Each function returns a callable ``style(layer)`` for
 
 from __future__ import annotations
 
+import numpy as np
 from qgis.core import (
+    QgsBasicNumericFormat,
+    QgsColorRampLegendNodeSettings,
     QgsColorRampShader,
     QgsGradientColorRamp,
     QgsPalettedRasterRenderer,
@@ -55,6 +58,18 @@ def pseudocolor_renderer(provider, band, vmin, vmax):
         vmax = (vmin or 0.0) + 1.0
     fcn = QgsColorRampShader(vmin, vmax, _ramp(), QgsColorRampShader.Interpolated)
     fcn.classifyColorRamp(5, band, provider.extent(), provider)
+    # Legend labels with a sensible precision (not 20.035343).
+    digits = max(0, 2 - int(np.floor(np.log10(max(abs(vmax - vmin), 1e-9)))))
+    items = fcn.colorRampItemList()
+    for item in items:
+        item.label = f"{item.value:.{digits}f}"
+    fcn.setColorRampItemList(items)
+    settings = QgsColorRampLegendNodeSettings(fcn.legendSettings())  # continuous legend: min/max text
+    number_format = QgsBasicNumericFormat()
+    number_format.setNumberDecimalPlaces(digits)
+    number_format.setShowTrailingZeros(True)
+    settings.setNumericFormat(number_format)
+    fcn.setLegendSettings(settings)
     shader = QgsRasterShader()
     shader.setRasterShaderFunction(fcn)
     renderer = QgsSingleBandPseudoColorRenderer(provider, band, shader)
