@@ -195,9 +195,21 @@ def base_value(name: str, machine: Machine, soils: SoilTable, cond: BaseConditio
 
 
 def apply_value(name: str, value: float, machine: Machine, soils: SoilTable, cond: BaseCondition):
-    """(machine, soils, cond) with parameter ``name`` set to ``value`` (both bogies for tyres)."""
+    """(machine, soils, cond) with parameter ``name`` set to ``value``.
+
+    A tyre parameter of both bogies is reported at the rear bogie's value; the front bogie is
+    scaled by the same factor, so the base value gives back the real machine even when the
+    front and rear tyres differ (a 6-wheel harvester)."""
     if name in _MACHINE_FIELDS:
-        return replace(machine, **{f: float(value) for f in _MACHINE_FIELDS[name]}), soils, cond
+        names = _MACHINE_FIELDS[name]
+        ref = float(getattr(machine, names[-1]))
+        changes = {}
+        for f in names:
+            if f == names[-1] or ref == 0.0:
+                changes[f] = float(value)
+            else:
+                changes[f] = float(getattr(machine, f)) * float(value) / ref
+        return replace(machine, **changes), soils, cond
     if name in _SOIL_COLUMNS:
         return machine, soil_with(soils, cond.soil_code, _SOIL_COLUMNS[name], float(value)), cond
     if name in _CONDITION_FIELDS:

@@ -167,3 +167,18 @@ def test_parse_values_spec():
     for bad in ("PRESSURE=1,2", "INFLATION_PRESSURE_KPA", "SNOW_DEPTH_M=a,b", "SNOW_DEPTH_M="):
         with pytest.raises(SensitivityError):
             parse_values_spec(bad)
+
+
+def test_base_row_is_the_real_machine_when_tyres_differ(soils):
+    # JD 1270D-like harvester: front 0.71 × 1.14 m, rear 0.65 × 1.45 m. The base row of a
+    # tyre sweep must be the machine itself, not one with both bogies set to the rear tyre.
+    from terrain_mobility.model.machine_io import preset_machine
+
+    machine = preset_machine("jd1270d")
+    base = scenario_outputs(machine, soils, BaseCondition(SAND))
+    rows = sensitivity_table(machine, soils, BaseCondition(SAND), ["TYRE_WIDTH_M", "TYRE_DIAMETER_M"])
+    for name in ("TYRE_WIDTH_M", "TYRE_DIAMETER_M"):
+        at_base = [r for r in _block(rows, name) if abs(r["change_pct"]) < 1e-9]
+        assert len(at_base) == 1, name
+        for key in ("resistance_kn", "safe_load_margin", "contact_pressure_kpa"):
+            assert at_base[0][key] == pytest.approx(base[key], rel=1e-12), (name, key)
