@@ -37,7 +37,7 @@ from typing import Dict, List, Optional, Sequence
 import numpy as np
 
 from .parameters import DEFAULTS, ModelParameters
-from .weather import season_arrays, snow_insulation_coeff, stefan_frost_depth_cm, thaw_depth_cm
+from .weather import bearing_frost_cm, season_arrays, snow_insulation_coeff, stefan_frost_depth_cm, thaw_depth_cm
 
 __all__ = [
     "SeasonError",
@@ -222,13 +222,13 @@ def frost_thaw_cm(cold_content_ch, thaw_sum_ch, stefan_k, snow_depth_cm=0.0, par
     ``cold_content_ch`` F (°C·h, bare ground or already snow-modified), ``snow_depth_cm``
     per cell (0 = no further snow correction), ``stefan_k`` per cell (table 6.1),
     ``thaw_sum_ch`` P (°C·h).  frost = k·√(a(h)·F) (eq 6.1, 6.2); thaw = min(1.1·√P, frost)
-    (eq 6.3); bearing frost = frost where thaw = 0, else 0.  Same rules as
+    (eq 6.3); bearing frost = frost while the thaw is < 5 cm, else 0 (bearing_frost_cm).  Same rules as
     :func:`model.weather.season_arrays`.  Returns (frost_cm, thaw_cm, bearing_frost_cm).
     """
     fmod = snow_insulation_coeff(snow_depth_cm, params) * np.asarray(cold_content_ch, float)
     frost = stefan_frost_depth_cm(fmod, stefan_k)
     thaw = np.minimum(thaw_depth_cm(thaw_sum_ch, params), frost)
-    bearing = np.where(thaw > 0, 0.0, frost)
+    bearing = bearing_frost_cm(frost, thaw, params)
     return frost, thaw, bearing
 
 

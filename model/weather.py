@@ -34,6 +34,7 @@ __all__ = [
     "cold_content_ch",
     "thaw_depth_cm",
     "positive_degree_hours",
+    "bearing_frost_cm",
     "Season",
     "season_arrays",
 ]
@@ -106,6 +107,18 @@ class Season:
     ``CellConditions.frost_depth_m``."""
 
 
+def bearing_frost_cm(frost_cm, thaw_cm, params: ModelParameters = DEFAULTS):
+    """Frost that still works as a pressure-spreading plate (eq 3.22-3.23), cm.
+
+    The whole frost depth while the thawed surface layer is thinner than
+    ``params.frozen_min_depth_m`` (a thin thaw after one mild day does not turn the plate
+    into mud); 0 once the surface has thawed that deep, because thaw water over the frost
+    over-saturates the surface layer (§6.1, Soveri and Kauranne 1969).
+    """
+    frost = np.asarray(frost_cm, float)
+    return np.where(np.asarray(thaw_cm, float) >= params.frozen_min_depth_m * 100.0, 0.0, frost)
+
+
 def season_arrays(
     daily_mean_temp_c, stefan_k, snow_depth_cm=0.0, params: ModelParameters = DEFAULTS
 ) -> Season:
@@ -146,5 +159,5 @@ def season_arrays(
         thaw_sum_ch=np.array(p),
         thaw_depth_cm=thaw,
         frozen_thickness_cm=frost - thaw,
-        surface_frost_cm=np.where(thaw > 0, 0.0, frost),
+        surface_frost_cm=bearing_frost_cm(frost, thaw, params),
     )

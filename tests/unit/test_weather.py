@@ -80,3 +80,15 @@ def test_snow_cover_reduces_frost():
     assert snowy.frost_depth_cm[-1] == pytest.approx(bare.frost_depth_cm[-1] * np.sqrt(0.4))
     varying = season_arrays(temps, 1.159, snow_depth_cm=np.linspace(0, 60, 30))
     assert snowy.frost_depth_cm[-1] < varying.frost_depth_cm[-1] < bare.frost_depth_cm[-1]
+
+
+def test_one_mild_day_keeps_the_frost_plate():
+    # 60 days at −10 °C, then one day at +0.5 °C: P = 0.5·24 = 12 °C·h → thaw 1.1·√12 = 3.81 cm,
+    # thinner than the 5 cm of frozen_min_depth_m: the frost still spreads the load (eq 3.22).
+    temps = np.array([-10.0] * 60 + [0.5])
+    s = season_arrays(temps, np.array([[0.6]]))
+    assert s.thaw_depth_cm[-1, 0, 0] == pytest.approx(1.1 * np.sqrt(12.0))
+    assert s.surface_frost_cm[-1, 0, 0] == pytest.approx(s.frost_depth_cm[-1, 0, 0])
+    # a thaw of 5 cm or more (P ≥ (5/1.1)² = 20.7 °C·h) removes it
+    s = season_arrays(np.array([-10.0] * 60 + [1.0]), np.array([[0.6]]))  # P = 24 → 5.39 cm
+    assert s.surface_frost_cm[-1, 0, 0] == 0.0
