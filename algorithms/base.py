@@ -18,8 +18,10 @@ from qgis.core import (
     QgsProcessingException,
     QgsProcessingLayerPostProcessorInterface,
     QgsProcessingParameterDefinition,
+    QgsProcessingParameterEnum,
     QgsProcessingParameterNumber,
     QgsProcessingUtils,
+    QgsProperty,
     QgsRasterLayer,
     QgsVectorLayer,
 )
@@ -126,7 +128,52 @@ class TerrainMobilityAlgorithm(QgsProcessingAlgorithm):
         """Problems found before running (override); each names the parameter and range."""
         return []
 
+    def basic_value_problems(self, parameters) -> List[str]:
+        """Numbers that are not numbers or out of range, and choices that are not choices.
+
+        QGIS 3.22 reads text in an *optional* number as 0 without a word, and says only
+        "Incorrect parameter value" for a range violation; these messages name the value,
+        the parameter and what is accepted."""
+        out = []
+        for p in self.parameterDefinitions():
+            name = p.name()
+            value = parameters.get(name)
+            if value is None or isinstance(value, QgsProperty):
+                continue
+            if isinstance(p, QgsProcessingParameterNumber):
+                if isinstance(value, str):
+                    text = value.strip()
+                    if not text:
+                        continue
+                    try:
+                        number = float(text)
+                    except ValueError:
+                        hint = tr(" Use a decimal point, not a comma.") if "," in text else ""
+                        out.append(tr("{0}: '{1}' is not a number.").format(name, value) + hint)
+                        continue
+                elif isinstance(value, (int, float)) and not isinstance(value, bool):
+                    number = float(value)
+                else:
+                    continue
+                lo, hi = p.minimum(), p.maximum()
+                if number != number or number < lo or number > hi:
+                    if hi >= 1e300:
+                        accepted = tr("≥ {0:g}").format(lo)
+                    elif lo <= -1e300:
+                        accepted = tr("≤ {0:g}").format(hi)
+                    else:
+                        accepted = tr("{0:g} … {1:g}").format(lo, hi)
+                    out.append(tr("{0}: {1:g} is outside the accepted range ({2}).").format(name, number, accepted))
+            elif isinstance(p, QgsProcessingParameterEnum) and p.usesStaticStrings() and not p.allowMultiple():
+                if isinstance(value, str) and value not in p.options():
+                    out.append(tr("{0}: '{1}' is not one of the choices: {2}.").format(
+                        name, value, ", ".join(p.options())))
+        return out
+
     def checkParameterValues(self, parameters, context):  # noqa: N802
+        problems = self.basic_value_problems(parameters)
+        if problems:
+            return False, "\n".join(problems)
         ok, msg = super().checkParameterValues(parameters, context)
         if not ok:
             return ok, msg

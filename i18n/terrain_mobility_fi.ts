@@ -14,52 +14,87 @@
         <translation>Maastoliikkuvuus: metsäkoneiden ajokelpoisuus ja maastoreititys</translation>
     </message>
     <message>
-        <location filename="../algorithms/base.py" line="44"/>
+        <location filename="../algorithms/base.py" line="46"/>
         <source>Machine</source>
         <translation>Kone</translation>
     </message>
     <message>
-        <location filename="../algorithms/base.py" line="45"/>
+        <location filename="../algorithms/base.py" line="47"/>
         <source>Terrain</source>
         <translation>Maasto</translation>
     </message>
     <message>
-        <location filename="../algorithms/base.py" line="46"/>
+        <location filename="../algorithms/base.py" line="48"/>
         <source>Weather</source>
         <translation>Sää</translation>
     </message>
     <message>
-        <location filename="../algorithms/base.py" line="47"/>
+        <location filename="../algorithms/base.py" line="49"/>
         <source>Routing</source>
         <translation>Reititys</translation>
     </message>
     <message>
-        <location filename="../algorithms/base.py" line="48"/>
+        <location filename="../algorithms/base.py" line="50"/>
         <source>Workflow</source>
         <translation>Työnkulku</translation>
     </message>
     <message>
-        <location filename="../algorithms/base.py" line="162"/>
+        <location filename="../algorithms/base.py" line="151"/>
+        <source> Use a decimal point, not a comma.</source>
+        <translation> Käytä desimaalipistettä, ei pilkkua.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/base.py" line="152"/>
+        <source>{0}: '{1}' is not a number.</source>
+        <translation>{0}: '{1}' ei ole luku.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/base.py" line="161"/>
+        <source>≥ {0:g}</source>
+        <translation>≥ {0:g}</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/base.py" line="163"/>
+        <source>≤ {0:g}</source>
+        <translation>≤ {0:g}</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/base.py" line="165"/>
+        <source>{0:g} … {1:g}</source>
+        <translation>{0:g} … {1:g}</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/base.py" line="166"/>
+        <source>{0}: {1:g} is outside the accepted range ({2}).</source>
+        <translation>{0}: {1:g} on sallitun välin ({2}) ulkopuolella.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/base.py" line="169"/>
+        <source>{0}: '{1}' is not one of the choices: {2}.</source>
+        <translation>{0}: '{1}' ei ole mikään vaihtoehdoista: {2}.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/base.py" line="209"/>
         <source>{0}: the raster layer could not be read.</source>
         <translation>{0}: rasteritasoa ei voitu lukea.</translation>
     </message>
     <message>
-        <location filename="../algorithms/base.py" line="164"/>
+        <location filename="../algorithms/base.py" line="211"/>
         <source>{0}: only file rasters (GDAL) are supported, not '{1}'.</source>
         <translation>{0}: vain tiedostorasterit (GDAL) ovat tuettuja, ei '{1}'.</translation>
     </message>
     <message>
-        <location filename="../algorithms/base.py" line="179"/>
+        <location filename="../algorithms/base.py" line="226"/>
         <source>The {0} layer could not be read.</source>
         <translation>Tasoa {0} ei voitu lukea.</translation>
     </message>
     <message>
-        <location filename="../algorithms/base.py" line="182"/>
+        <location filename="../algorithms/base.py" line="229"/>
         <source>The {0} has no valid coordinate reference system.</source>
         <translation>Tasolla {0} ei ole kelvollista koordinaattijärjestelmää.</translation>
     </message>
     <message>
-        <location filename="../algorithms/base.py" line="185"/>
+        <location filename="../algorithms/base.py" line="232"/>
         <source>The {0} is in a geographic CRS ({1}, degrees). Terrain Mobility needs metres: reproject it first to a projected CRS such as ETRS-TM35FIN (EPSG:3067) with Raster ▸ Projections ▸ Warp (Reproject).</source>
         <translation>Taso {0} on maantieteellisessä koordinaattijärjestelmässä ({1}, asteina). Maastoliikkuvuus tarvitsee metrit: projisoi taso ensin tasokoordinaatistoon, esimerkiksi ETRS-TM35FIN (EPSG:3067), valikosta Rasteri ▸ Projektiot ▸ Muunna (uudelleenprojisoi).</translation>
     </message>
@@ -305,7 +340,7 @@
         <location filename="../algorithms/costsurface.py" line="323"/>
         <location filename="../algorithms/frostdepth.py" line="358"/>
         <location filename="../algorithms/optimalroute.py" line="174"/>
-        <location filename="../algorithms/optimalroute.py" line="227"/>
+        <location filename="../algorithms/optimalroute.py" line="230"/>
         <location filename="../algorithms/standstoroad.py" line="305"/>
         <source>Canceled: no output written.</source>
         <translation>Keskeytetty: tuloksia ei kirjoitettu.</translation>
@@ -1094,7 +1129,7 @@
     </message>
     <message>
         <location filename="../algorithms/optimalroute.py" line="106"/>
-        <location filename="../algorithms/optimalroute.py" line="230"/>
+        <location filename="../algorithms/optimalroute.py" line="233"/>
         <source>Accumulated cost to the nearest end</source>
         <translation>Kertynyt kustannus lähimpään loppupisteeseen</translation>
     </message>
@@ -1150,32 +1185,32 @@
     </message>
     <message>
         <location filename="../algorithms/optimalroute.py" line="172"/>
-        <location filename="../algorithms/optimalroute.py" line="245"/>
+        <location filename="../algorithms/optimalroute.py" line="248"/>
         <source>end {0} is {1}</source>
         <translation>loppupiste {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="206"/>
+        <location filename="../algorithms/optimalroute.py" line="209"/>
         <source>{0} of {1} routes found.</source>
         <translation>{0}/{1} reittiä löytyi.</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="232"/>
+        <location filename="../algorithms/optimalroute.py" line="235"/>
         <source>Backlink (direction code)</source>
         <translation>Paluulinkki (suuntakoodi)</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="246"/>
+        <location filename="../algorithms/optimalroute.py" line="249"/>
         <source>no usable end point: {0}</source>
         <translation>ei käyttökelpoista loppupistettä: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="247"/>
+        <location filename="../algorithms/optimalroute.py" line="250"/>
         <source>start {0}</source>
         <translation>lähtöpiste {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="250"/>
+        <location filename="../algorithms/optimalroute.py" line="253"/>
         <source>end {0}</source>
         <translation>loppupiste {0}</translation>
     </message>
@@ -1764,17 +1799,17 @@
         <translation>ei reittiä tielle</translation>
     </message>
     <message>
-        <location filename="../algorithms/styling.py" line="93"/>
+        <location filename="../algorithms/styling.py" line="108"/>
         <source>several limits: {0}</source>
         <translation>useita rajoja: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/styling.py" line="111"/>
+        <location filename="../algorithms/styling.py" line="126"/>
         <source>no chains needed</source>
         <translation>ketjuja ei tarvita</translation>
     </message>
     <message>
-        <location filename="../algorithms/styling.py" line="112"/>
+        <location filename="../algorithms/styling.py" line="127"/>
         <source>tyre chains needed</source>
         <translation>rengasketjut tarvitaan</translation>
     </message>
