@@ -353,8 +353,8 @@ def n_gamma(friction_angle_deg, params: ModelParameters = DEFAULTS, clamp: bool 
 
     The cubic is valid for 20° ≤ φ ≤ 40°; with ``clamp`` (default) φ is clamped into
     that range (``params.n_gamma_valid_deg``) — outside it the cubic is meaningless:
-    it falls below zero under ≈17° (−760.8 at φ = 0) and grows without bound above
-    40° (Nγ(40°) = 231.6, Nγ(45°) = 439.6).
+    it falls below zero under ≈19° (−760.8 at φ = 0) and grows without bound above
+    40° (Nγ(40°) = 231.6, Nγ(45°) = 477.7).
     """
     phi = np.asarray(friction_angle_deg, float)
     if clamp:

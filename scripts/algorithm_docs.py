@@ -176,7 +176,8 @@ toolbox, the same chain is:
    `DATE` = the day of the harvest.  Output `OUTPUT_FROST_DEPTH` (m).
 2. **Cost surface** (Terrain): `DEM` = dem.tif, `SOIL` = soil.tif,
    `FROST_DEPTH_RASTER` = the frost depth of step 1, `SNOW_DEPTH_M` = that day's snow,
-   `WATER` = the lake with `ICE_BLUE_CM` / `ICE_SNOW_CM`, machine preset `komatsu875`.
+   `WATER` = the lake with `ICE_BLUE_CM` / `ICE_SNOW_CM`, machine preset `jd1110d` (the demo's; a heavier `komatsu875`
+   fails bearing on the summer clay, try it).
    Outputs resistance F_b (kN), friction F_b/F_min and the no-go reasons (legend below).
 3. **Stands to road** (Workflow): `STANDS` = stands (id `stand_id`, weight `volume_m3`),
    `ROADS` = roads, `DEM`, `RESISTANCE` = the resistance of step 2 (and its reason
