@@ -48,6 +48,23 @@ _VALUES = (
     (THAW_DAYS, THAW_DAYS_FIELD, "Days with mean temperature above 0 °C", 0.0, 0.0, 366.0, True),
     (AIR_TEMP_C, AIR_TEMP_FIELD, "Air temperature [°C]", -5.0, -70.0, 50.0, False),
 )
+_FIELD_HINTS = {
+    ICE_BLUE_CM: ("blue",),
+    ICE_SNOW_CM: ("snow_ice", "snowice", "ice_snow"),
+    THAW_DAYS: ("thaw",),
+    AIR_TEMP_C: ("air_temp", "temp_c"),
+}
+
+
+def _matching_field(names, const):
+    """A field name that looks like the value ``const`` (for a hint when its *_FIELD is empty)."""
+    for name in names:
+        low = name.lower()
+        if any(key in low for key in _FIELD_HINTS.get(const, ())) and low not in ADDED_FIELDS:
+            return name
+    return None
+
+
 ADDED_FIELDS = ("effective_ice_cm", "allowed_mass_t", "machine_mass_t", "go", "reason")
 
 
@@ -131,6 +148,13 @@ class IceBearingAlgorithm(TerrainMobilityAlgorithm):
             idx = fields_in.lookupField(name) if name else -1
             if name and idx < 0:
                 self.fail(tr("{0}: WATER has no field '{1}'.").format(field, name))
+            if not name:
+                hint = _matching_field(fields_in.names(), const)
+                if hint:
+                    feedback.pushWarning(tr(
+                        "WATER has a field '{0}', but {1} is not set: the constant {2} = {3:g} was used "
+                        "for every lake. Set {1} to '{0}' to use the lakes' own values.").format(
+                            hint, field, const, value))
             columns.append((const, field, label, value, idx, lo, hi, nonneg))
 
         features = list(source.getFeatures())

@@ -740,113 +740,118 @@
         <translation>&lt;h3&gt;Ajokelvottomuuden syykoodit&lt;/h3&gt;&lt;p&gt;Bittiliput: solussa, joka ei täytä useaa rajaa, on niiden summa (esim. 6 = kantavuus 2 + lumi 4); 0 on ajettava.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="57"/>
+        <location filename="../algorithms/icebearing.py" line="74"/>
         <source>air temperature {0:g} °C above +{1:g} °C: haulage on ice stops</source>
         <translation>ilman lämpötila {0:g} °C on yli +{1:g} °C: jäälläajo lopetetaan</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="60"/>
+        <location filename="../algorithms/icebearing.py" line="77"/>
         <source>effective ice {0:.1f} cm thinner than {1:g} cm (table 3.7): no safe mass</source>
         <translation>tehollinen jää {0:.1f} cm on ohuempi kuin {1:g} cm (taulukko 3.7): ei turvallista massaa</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="65"/>
+        <location filename="../algorithms/icebearing.py" line="82"/>
         <source>; {0:g} thaw day(s), {1:g} allowed without reduction, −{2:g} t</source>
         <translation>; {0:g} suojapäivää, {1:g} sallittu ilman vähennystä, −{2:g} t</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="68"/>
+        <location filename="../algorithms/icebearing.py" line="85"/>
         <source>thaw days used up the bearing capacity ({0:.1f} t by table 3.7{1})</source>
         <translation>suojapäivät kuluttivat kantavuuden ({0:.1f} t taulukon 3.7 mukaan{1})</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="70"/>
+        <location filename="../algorithms/icebearing.py" line="87"/>
         <source>machine {0:.1f} t heavier than the allowed {1:.1f} t (effective ice {2:.1f} cm{3})</source>
         <translation>kone {0:.1f} t on painavampi kuin sallittu {1:.1f} t (tehollinen jää {2:.1f} cm{3})</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="72"/>
+        <location filename="../algorithms/icebearing.py" line="89"/>
         <source>ok: machine {0:.1f} t ≤ allowed {1:.1f} t (effective ice {2:.1f} cm{3})</source>
         <translation>ok: kone {0:.1f} t ≤ sallittu {1:.1f} t (tehollinen jää {2:.1f} cm{3})</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="79"/>
+        <location filename="../algorithms/icebearing.py" line="96"/>
         <source>ice,lake,bearing capacity,winter road,thaw,table 3.7,go no-go</source>
         <translation>jää,järvi,kantavuus,jäätie,talvitie,teräsjää,kohvajää,sulaminen,taulukko 3.7,ice,lake,bearing capacity,winter road,thaw,table 3.7,go no-go</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="82"/>
-        <location filename="../algorithms/icebearing.py" line="107"/>
+        <location filename="../algorithms/icebearing.py" line="99"/>
+        <location filename="../algorithms/icebearing.py" line="124"/>
         <source>Ice bearing</source>
         <translation>Jään kantavuus</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="85"/>
+        <location filename="../algorithms/icebearing.py" line="102"/>
         <source>&lt;p&gt;Checks lake and river ice for a machine (§3.2.6, table 3.7, Puutavaran veteen- ja jäälleajo 1991). Effective ice depth = blue ice + ½ snow ice (cm). The allowed vehicle mass is table 3.7, linear between its rows; below 20 cm no mass is allowed, above 105 cm it stays 60 t. Each day with mean temperature above 0 °C takes 5 t off; ice thicker than 105 cm allows one such day per full 10 cm above 105 cm without reduction. Above +4 °C haulage on ice stops.&lt;/p&gt;&lt;p&gt;Values come from the feature fields (ICE_BLUE_FIELD, ICE_SNOW_FIELD, THAW_DAYS_FIELD, AIR_TEMP_FIELD) where set and not NULL, else from the constants. The output copies the WATER polygons with effective_ice_cm, allowed_mass_t, machine_mass_t (total mass M_T + M_L + M_B), go (1/0: machine mass ≤ allowed mass) and reason.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Tarkistaa järvi- ja jokijään kantavuuden koneelle (§3.2.6, taulukko 3.7, Puutavaran veteen- ja jäälleajo 1991). Tehollinen jään paksuus = teräsjää + ½ kohvajää (cm). Sallittu ajoneuvon massa saadaan taulukosta 3.7, rivien välillä lineaarisesti; alle 20 cm:n jäällä massaa ei sallita, yli 105 cm:n jäällä se pysyy 60 tonnissa. Jokainen päivä, jonka keskilämpötila on yli 0 °C, vähentää 5 t; yli 105 cm paksu jää sallii yhden tällaisen päivän jokaista täyttä 10 cm:ä kohti yli 105 cm:n ilman vähennystä. Yli +4 °C:ssa jäälläajo lopetetaan.&lt;/p&gt;&lt;p&gt;Arvot luetaan kohteiden kentistä (ICE_BLUE_FIELD, ICE_SNOW_FIELD, THAW_DAYS_FIELD, AIR_TEMP_FIELD), kun ne on asetettu eivätkä ole NULL, muuten vakioista. Tulos kopioi WATER-polygonit ja lisää kentät effective_ice_cm, allowed_mass_t, machine_mass_t (kokonaismassa M_T + M_L + M_B), go (1/0: koneen massa ≤ sallittu massa) ja reason.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="98"/>
+        <location filename="../algorithms/icebearing.py" line="115"/>
         <source>Water polygons (lakes, rivers)</source>
         <translation>Vesialueiden polygonit (järvet, joet)</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="104"/>
+        <location filename="../algorithms/icebearing.py" line="121"/>
         <source>{0}: field (overrides the value per feature)</source>
         <translation>{0}: kenttä (ohittaa arvon kohteittain)</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="116"/>
+        <location filename="../algorithms/icebearing.py" line="133"/>
         <source>{0}: {1} must be between {2:g} and {3:g}, got {4:g}.</source>
         <translation>{0}: arvon {1} on oltava välillä {2:g} … {3:g}, annettu {4:g}.</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="125"/>
+        <location filename="../algorithms/icebearing.py" line="142"/>
         <source>WATER: the layer could not be read.</source>
         <translation>WATER: tasoa ei voitu lukea.</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="133"/>
+        <location filename="../algorithms/icebearing.py" line="150"/>
         <source>{0}: WATER has no field '{1}'.</source>
         <translation>{0}: WATER-tasolla ei ole kenttää '{1}'.</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="151"/>
+        <location filename="../algorithms/icebearing.py" line="154"/>
+        <source>WATER has a field '{0}', but {1} is not set: the constant {2} = {3:g} was used for every lake. Set {1} to '{0}' to use the lakes' own values.</source>
+        <translation>WATER-tasolla on kenttä '{0}', mutta {1} ei ole asetettu: kaikille järville käytettiin vakiota {2} = {3:g}. Aseta {1} arvoon '{0}', niin järvien omia arvoja käytetään.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/icebearing.py" line="175"/>
         <source>{0}: feature {1}: '{2}' is not a number.</source>
         <translation>{0}: kohde {1}: '{2}' ei ole luku.</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="153"/>
+        <location filename="../algorithms/icebearing.py" line="177"/>
         <source>negative</source>
         <translation>negatiivinen</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="153"/>
+        <location filename="../algorithms/icebearing.py" line="177"/>
         <source>out of range</source>
         <translation>sallitun välin ulkopuolella</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="154"/>
+        <location filename="../algorithms/icebearing.py" line="178"/>
         <source>{0}: feature {1}: {2} {3} = {4:g} (allowed {5:g} … {6:g}).</source>
         <translation>{0}: kohde {1}: {2} {3} = {4:g} (sallittu {5:g} … {6:g}).</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="159"/>
+        <location filename="../algorithms/icebearing.py" line="183"/>
         <source>{0}: {1} feature(s) with NULL use {2} = {3:g}.</source>
         <translation>{0}: {1} kohdetta, joilla on NULL, käyttää arvoa {2} = {3:g}.</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="174"/>
+        <location filename="../algorithms/icebearing.py" line="198"/>
         <source>WATER already has a field '{0}'; rename it (the output adds {1}).</source>
         <translation>WATER-tasolla on jo kenttä '{0}'; nimeä se uudelleen (tulos lisää kentät {1}).</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="184"/>
+        <location filename="../algorithms/icebearing.py" line="208"/>
         <source>OUTPUT: the output layer could not be created.</source>
         <translation>OUTPUT: tulostasoa ei voitu luoda.</translation>
     </message>
     <message>
-        <location filename="../algorithms/icebearing.py" line="198"/>
+        <location filename="../algorithms/icebearing.py" line="222"/>
         <source>{0} of {1} water feature(s) carry the machine ({2:.1f} t).</source>
         <translation>{0}/{1} vesialueen kohdetta kantaa koneen ({2:.1f} t).</translation>
     </message>

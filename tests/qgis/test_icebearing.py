@@ -86,3 +86,26 @@ def test_negative_thickness(run_alg, row, words):
 def test_negative_constant(run_alg):
     with pytest.raises(QgsProcessingException):
         run_alg("icebearing", {"WATER": _lakes([(40.0, 0, 0, -5)]), "ICE_BLUE_CM": -3, "OUTPUT": "memory:"})
+
+
+def test_unused_ice_field_is_pointed_out(run_alg):
+    from qgis.core import QgsProcessingFeedback
+
+    class Warnings(QgsProcessingFeedback):
+        def __init__(self):
+            super().__init__()
+            self.warnings = []
+
+        def pushWarning(self, text):  # noqa: N802
+            self.warnings.append(text)
+
+    layer = QgsVectorLayer("Polygon?crs=EPSG:3067&field=blue_ice_cm:double", "lakes", "memory")
+    f = QgsFeature(layer.fields())
+    f.setGeometry(QgsGeometry.fromWkt("POLYGON((0 0,500 0,500 500,0 500,0 0))"))
+    f.setAttributes([90.0])
+    layer.dataProvider().addFeatures([f])
+    feedback = Warnings()
+    out = run_alg("icebearing", {"WATER": layer, "OUTPUT": "memory:"}, feedback=feedback)
+    feat = next(out["OUTPUT"].getFeatures())
+    assert feat["effective_ice_cm"] == pytest.approx(40.0)  # the constant, as documented
+    assert any("blue_ice_cm" in w and "ICE_BLUE_FIELD" in w for w in feedback.warnings), feedback.warnings
