@@ -120,6 +120,9 @@ def read_route_rasters(alg, parameters, context, workdir) -> RouteRasters:
     z = np.where(dem_nd, np.nan, dem.astype(float))
     res, res_nd = read_aligned(alg, parameters, RESISTANCE, context, grid, workdir)
     fb = np.where(res_nd, np.inf, res.astype(float))
+    if not np.isfinite(fb).any():
+        alg.fail(tr("RESISTANCE has no passable cell: every cell is no-go or nodata. Look at the cost "
+                    "surface's reason raster (OUTPUT_REASON) to see which limit fails (e.g. snow too deep)."))
     dis = None
     if alg.is_set(parameters, DISADVANTAGE):
         d, d_nd = read_aligned(alg, parameters, DISADVANTAGE, context, grid, workdir)

@@ -1240,6 +1240,11 @@
         <translation>Sivukaltevuuden raja [°] (§3.1.1)</translation>
     </message>
     <message>
+        <location filename="../algorithms/route_common.py" line="124"/>
+        <source>RESISTANCE has no passable cell: every cell is no-go or nodata. Look at the cost surface's reason raster (OUTPUT_REASON) to see which limit fails (e.g. snow too deep).</source>
+        <translation>RESISTANCE-rasterissa ei ole yhtään kuljettavaa solua: jokainen solu on kulkukelvoton tai vailla arvoa. Katso kustannuspinnan syyrasterista (OUTPUT_REASON), mikä raja ylittyy (esim. liian syvä lumi).</translation>
+    </message>
+    <message>
         <location filename="../algorithms/sensitivity.py" line="58"/>
         <source>Inflation pressure p_i [kPa]</source>
         <translation>Täyttöpaine p_i [kPa]</translation>

@@ -191,3 +191,9 @@ def test_empty_layer_and_geographic_dem_are_refused(run_alg, rasters, tmp_path):
     geo = write_tif(tmp_path / "geo.tif", rasters["z"], epsg=4326, gt=(24.0, 0.0002, 0, 61.0, 0, -0.0001))
     with pytest.raises(QgsProcessingException, match="geographic"):
         run(run_alg, dict(rasters, dem=geo), points([(5, 5)]), points([(5, 35)]))
+
+
+def test_resistance_without_any_passable_cell_says_so(run_alg, rasters, tmp_path):
+    none = write_tif(tmp_path / "none.tif", np.full(SHAPE, np.nan))
+    with pytest.raises(QgsProcessingException, match="no passable cell"):
+        run(run_alg, dict(rasters, res=none), points([(5, 5)]), points([(5, 35)]))
