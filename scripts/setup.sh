@@ -30,9 +30,12 @@ if [ ! -x "$VENV/bin/python" ] || ! "$VENV/bin/python" -c "import qgis.core, osg
   env -u PYTHONPATH -u PYTHONHOME PATH=/usr/bin:/bin /usr/bin/python3 -m venv --system-site-packages "$VENV"
 fi
 # Test tools only, pinned, with --no-deps: pip must never bring numpy/scipy/GDAL here.
-if ! "$VENV/bin/python" -c "import pytest, pytest_qgis, hypothesis" 2>/dev/null || [ ! -x "$VENV/bin/ruff" ]; then
+STAMP="$VENV/.requirements-dev.sha256"
+WANT="$(sha256sum "$ROOT/requirements-dev.txt" | cut -d' ' -f1)"
+if [ "$(cat "$STAMP" 2>/dev/null)" != "$WANT" ] || ! "$VENV/bin/python" -c "import pytest, pytest_qgis, hypothesis" 2>/dev/null; then
   echo "== installing test tools into the venv"
   "$VENV/bin/pip" install -q --disable-pip-version-check --no-deps -r "$ROOT/requirements-dev.txt"
+  echo "$WANT" > "$STAMP"
 fi
 "$VENV/bin/python" - <<'PY'
 import numpy, osgeo.gdal
