@@ -22,6 +22,7 @@ from terrain_mobility.model import reasons
 from terrain_mobility.model.machine_io import load_presets
 from terrain_mobility.model.soil import load_soil_table
 from terrain_mobility.model.terrain import CellConditions, axle_geometry, horizontal_resistance
+from tests import gisdata
 
 gdal.UseExceptions()
 
@@ -37,18 +38,7 @@ F_MIN_KN = 0.015 * W_TOTAL_KN
 
 
 def make_raster(path, arr, x0=X0, y0=Y0, cell=CELL, epsg=3067, nodata=None):
-    arr = np.asarray(arr)
-    gtype = {"float32": gdal.GDT_Float32, "int16": gdal.GDT_Int16}[arr.dtype.name]
-    ds = gdal.GetDriverByName("GTiff").Create(str(path), arr.shape[1], arr.shape[0], 1, gtype)
-    ds.SetGeoTransform((x0, cell, 0.0, y0, 0.0, -cell))
-    srs = osr.SpatialReference()
-    srs.ImportFromEPSG(epsg)
-    ds.SetProjection(srs.ExportToWkt())
-    if nodata is not None:
-        ds.GetRasterBand(1).SetNoDataValue(nodata)
-    ds.GetRasterBand(1).WriteArray(arr)
-    ds = None
-    return str(path)
+    return gisdata.make_raster(path, arr, x0, y0, cell, epsg, nodata)
 
 
 def make_polygons(path, rings, fields=None, epsg=3067):

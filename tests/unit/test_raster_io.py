@@ -7,6 +7,7 @@ import pytest
 from osgeo import gdal, ogr, osr
 
 from terrain_mobility.algorithms import raster_io as rio
+from tests import gisdata
 
 gdal.UseExceptions()
 
@@ -14,20 +15,7 @@ X0, Y0 = 380000.0, 6670000.0  # EPSG:3067 (Finland), upper-left corner
 
 
 def make_raster(path, arr, x0=X0, y0=Y0, cell=10.0, epsg=3067, nodata=None, cell_y=None):
-    arr = np.asarray(arr)
-    gtype = {np.dtype("float32"): gdal.GDT_Float32, np.dtype("float64"): gdal.GDT_Float64,
-             np.dtype("int32"): gdal.GDT_Int32, np.dtype("uint8"): gdal.GDT_Byte,
-             np.dtype("int16"): gdal.GDT_Int16}[arr.dtype]
-    ds = gdal.GetDriverByName("GTiff").Create(str(path), arr.shape[1], arr.shape[0], 1, gtype)
-    ds.SetGeoTransform((x0, cell, 0.0, y0, 0.0, -(cell_y or cell)))
-    srs = osr.SpatialReference()
-    srs.ImportFromEPSG(epsg)
-    ds.SetProjection(srs.ExportToWkt())
-    if nodata is not None:
-        ds.GetRasterBand(1).SetNoDataValue(nodata)
-    ds.GetRasterBand(1).WriteArray(arr)
-    ds = None
-    return str(path)
+    return gisdata.make_raster(path, arr, x0, y0, cell, epsg, nodata, cell_y)
 
 
 def make_polygons(path, rings, values=None, epsg=3067, field="code", field_type=ogr.OFTReal):
