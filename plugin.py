@@ -26,6 +26,9 @@ class TerrainMobilityPlugin:
         self.initProcessing()
 
     def unload(self):
+        from .algorithms import base
+
+        base.release_post_processors()
         if self.provider is not None:
             QgsApplication.processingRegistry().removeProvider(self.provider)
             self.provider = None

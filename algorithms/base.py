@@ -270,6 +270,13 @@ class TerrainMobilityAlgorithm(QgsProcessingAlgorithm):
 
 
 _POST_PROCESSORS: List[QgsProcessingLayerPostProcessorInterface] = []
+"""Style post-processors handed to Processing: Python must keep them alive until the layers
+are loaded (Processing holds only a pointer); released when the plugin unloads."""
+
+
+def release_post_processors() -> None:
+    """Drop the post-processors (plugin unload, end of a test session) while QGIS still runs."""
+    _POST_PROCESSORS.clear()
 
 
 class _StylePostProcessor(QgsProcessingLayerPostProcessorInterface):

@@ -14,7 +14,12 @@ def provider(qgis_app):
     plugin = TerrainMobilityPlugin(None)
     plugin.initProcessing()
     yield QgsApplication.processingRegistry().providerById("terrainmobility")
-    plugin.unload()
+    plugin.unload()  # releases the style post-processors while QGIS is still alive
+    # Collect every Python wrapper of a QGIS object now: wrappers that the garbage collector
+    # finds only after exitQgis() crash the interpreter at exit.
+    import gc
+
+    gc.collect()
 
 
 @pytest.fixture()
