@@ -30,12 +30,12 @@ from qgis.core import (
     QgsProcessingParameterRasterDestination,
     QgsProcessingParameterRasterLayer,
 )
-from qgis.PyQt.QtCore import QVariant
 
 from ..i18n_support import tr
 from ..model import reasons
 from ..model.machine import machine_summary
 from ..model.terrain import CellConditions, horizontal_resistance
+from . import field_types as ft
 from . import raster_io as rio
 from . import styling
 from .base import TerrainMobilityAlgorithm
@@ -395,7 +395,7 @@ class CostSurfaceAlgorithm(TerrainMobilityAlgorithm):
         fields = QgsFields(source.fields())
         add_hour = fields.lookupField("HOUR") < 0
         if add_hour:
-            fields.append(QgsField("HOUR", QVariant.Double))
+            fields.append(QgsField("HOUR", ft.DOUBLE))
         ctx = QgsExpressionContext()
         ctx.appendScope(QgsExpressionContextUtils.globalScope())
         if context.project() is not None:

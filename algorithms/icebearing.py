@@ -22,11 +22,11 @@ from qgis.core import (
     QgsProcessingParameterField,
     QgsProcessingParameterNumber,
 )
-from qgis.PyQt.QtCore import QVariant
 
 from ..i18n_support import tr
 from ..model.ice import effective_ice_cm, ice_allowed_mass_t, ice_passable, ice_table_mass_t, thaw_allowance_days
 from ..model.parameters import DEFAULTS
+from . import field_types as ft
 from .base import TerrainMobilityAlgorithm
 from .machine_params import add_machine_parameters, machine_from_parameters, machine_help, machine_problems
 
@@ -197,11 +197,11 @@ class IceBearingAlgorithm(TerrainMobilityAlgorithm):
             if out_fields.lookupField(name) >= 0:
                 self.fail(tr("WATER already has a field '{0}'; rename it (the output adds {1}).").format(
                     name, ", ".join(ADDED_FIELDS)))
-        out_fields.append(QgsField("effective_ice_cm", QVariant.Double))
-        out_fields.append(QgsField("allowed_mass_t", QVariant.Double))
-        out_fields.append(QgsField("machine_mass_t", QVariant.Double))
-        out_fields.append(QgsField("go", QVariant.Int))
-        out_fields.append(QgsField("reason", QVariant.String))
+        out_fields.append(QgsField("effective_ice_cm", ft.DOUBLE))
+        out_fields.append(QgsField("allowed_mass_t", ft.DOUBLE))
+        out_fields.append(QgsField("machine_mass_t", ft.DOUBLE))
+        out_fields.append(QgsField("go", ft.INT))
+        out_fields.append(QgsField("reason", ft.STRING))
         sink, dest = self.parameterAsSink(parameters, OUTPUT, context, out_fields, source.wkbType(),
                                           source.sourceCrs())
         if sink is None:

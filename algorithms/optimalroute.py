@@ -29,11 +29,11 @@ from qgis.core import (
     QgsProcessingParameterRasterLayer,
     QgsWkbTypes,
 )
-from qgis.PyQt.QtCore import QVariant
 
 from ..i18n_support import tr
 from ..model import route as mroute
 from ..model.machine import machine_summary
+from . import field_types as ft
 from . import raster_io as rio
 from . import route_common as rc
 from . import styling
@@ -184,11 +184,11 @@ class OptimalRouteAlgorithm(TerrainMobilityAlgorithm):
 
         # --- routes --------------------------------------------------------------------
         fields = QgsFields()
-        fields.append(QgsField("start_id", QVariant.LongLong))
-        fields.append(QgsField("end_id", QVariant.LongLong))
+        fields.append(QgsField("start_id", ft.LONG))
+        fields.append(QgsField("end_id", ft.LONG))
         rc.add_route_stat_fields(fields)
-        fields.append(QgsField("status", QVariant.String))
-        fields.append(QgsField("message", QVariant.String))
+        fields.append(QgsField("status", ft.STRING))
+        fields.append(QgsField("message", ft.STRING))
         sink, dest = self.parameterAsSink(parameters, OUTPUT_ROUTES, context, fields, QgsWkbTypes.LineString, dem_crs)
         if sink is None:
             raise QgsProcessingException(self.invalidSinkError(parameters, OUTPUT_ROUTES))

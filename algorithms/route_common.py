@@ -26,11 +26,11 @@ from qgis.core import (
     QgsProcessingParameterNumber,
     QgsProcessingParameterRasterLayer,
 )
-from qgis.PyQt.QtCore import QVariant
 
 from ..i18n_support import tr
 from ..model import route as mroute
 from ..model.parameters import DEFAULTS
+from . import field_types as ft
 from . import raster_io as rio
 from .machine_params import add_machine_parameters
 
@@ -177,7 +177,7 @@ def reprojected(geometry, transform):
 def add_route_stat_fields(fields) -> None:
     """Append the :data:`ROUTE_STAT_FIELDS` (doubles) to ``fields``."""
     for name in ROUTE_STAT_FIELDS:
-        fields.append(QgsField(name, QVariant.Double))
+        fields.append(QgsField(name, ft.DOUBLE))
 
 
 def route_line(path, geotransform) -> QgsGeometry:

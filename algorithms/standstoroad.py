@@ -52,12 +52,12 @@ from qgis.core import (
     QgsProcessingUtils,
     QgsWkbTypes,
 )
-from qgis.PyQt.QtCore import QVariant
 
 from ..i18n_support import tr
 from ..model import reasons as reason_codes
 from ..model import route as mroute
 from ..model.machine import machine_summary
+from . import field_types as ft
 from . import raster_io as rio
 from .base import TerrainMobilityAlgorithm
 from .machine_params import machine_from_parameters, machine_help, machine_problems
@@ -99,17 +99,17 @@ WEIGHTED_MEAN_FORWARDING_DISTANCE_M = "WEIGHTED_MEAN_FORWARDING_DISTANCE_M"
 CENTRES = ("centroid", "point_on_surface", "volume_weighted")
 
 STAND_RESULT_FIELDS = (
-    ("forwarding_distance_m", QVariant.Double),
-    ("surface_distance_m", QVariant.Double),
-    ("cost", QVariant.Double),
-    ("energy_kj", QVariant.Double),
-    ("time_s", QVariant.Double),
-    ("max_lateral_deg", QVariant.Double),
-    ("reachable", QVariant.String),
-    ("reason", QVariant.String),
-    ("landing_id", QVariant.Int),
-    ("centre_x", QVariant.Double),
-    ("centre_y", QVariant.Double),
+    ("forwarding_distance_m", ft.DOUBLE),
+    ("surface_distance_m", ft.DOUBLE),
+    ("cost", ft.DOUBLE),
+    ("energy_kj", ft.DOUBLE),
+    ("time_s", ft.DOUBLE),
+    ("max_lateral_deg", ft.DOUBLE),
+    ("reachable", ft.STRING),
+    ("reason", ft.STRING),
+    ("landing_id", ft.INT),
+    ("centre_x", ft.DOUBLE),
+    ("centre_y", ft.DOUBLE),
 )
 
 
@@ -497,17 +497,17 @@ class StandsToRoadAlgorithm(TerrainMobilityAlgorithm):
             fld = QgsField(f)
             fld.setName(name)
             return fld
-        return QgsField(name, QVariant.LongLong)
+        return QgsField(name, ft.LONG)
 
     def _write_outputs(self, parameters, context, stands, centres, results, landings, road_rows, road_fields,
                        road_idx, gt, crs):
         # routes
         rf = QgsFields()
         rf.append(self._id_field(parameters, context, "start_id"))
-        rf.append(QgsField("end_id", QVariant.Int))
+        rf.append(QgsField("end_id", ft.INT))
         add_route_stat_fields(rf)
         rf.append(self._id_field(parameters, context, "stand_id"))
-        rf.append(QgsField("landing_id", QVariant.Int))
+        rf.append(QgsField("landing_id", ft.INT))
         sink_r, id_r = self.parameterAsSink(parameters, OUTPUT_ROUTES, context, rf, QgsWkbTypes.LineString, crs)
         # stands
         src_fields = self.parameterAsSource(parameters, STANDS, context).fields()
@@ -518,8 +518,8 @@ class StandsToRoadAlgorithm(TerrainMobilityAlgorithm):
         sink_s, id_s = self.parameterAsSink(parameters, OUTPUT_STANDS, context, sf, QgsWkbTypes.MultiPolygon, crs)
         # landings
         lf0 = QgsFields()
-        for name, typ in (("landing_id", QVariant.Int), ("n_stands", QVariant.Int), ("stand_ids", QVariant.String),
-                          ("weight_sum", QVariant.Double), ("road_fid", QVariant.Int)):
+        for name, typ in (("landing_id", ft.INT), ("n_stands", ft.INT), ("stand_ids", ft.STRING),
+                          ("weight_sum", ft.DOUBLE), ("road_fid", ft.INT)):
             lf0.append(QgsField(name, typ))
         keep = [k for k in range(road_fields.count()) if road_fields.at(k).name().lower() != "fid"]
         kept = QgsFields()
