@@ -28,3 +28,13 @@ def make_raster(path, arr, x0, y0, cell=10.0, epsg=3067, nodata=None, cell_y=Non
     ds.GetRasterBand(1).WriteArray(arr)
     ds = None
     return str(path)
+
+
+def transform_xy(x, y, src_epsg=3067, dst_epsg=4326):
+    """(x, y) from one EPSG CRS to another, in x/y (longitude/latitude) order."""
+    s, t = osr.SpatialReference(), osr.SpatialReference()
+    s.ImportFromEPSG(src_epsg)
+    t.ImportFromEPSG(dst_epsg)
+    for srs in (s, t):
+        srs.SetAxisMappingStrategy(osr.OAMS_TRADITIONAL_GIS_ORDER)
+    return osr.CoordinateTransformation(s, t).TransformPoint(x, y)[:2]

@@ -72,15 +72,6 @@ def cells(c0, c1, r0, r1):
             (X0 + c1 * CELL, Y0 - r1 * CELL), (X0 + c0 * CELL, Y0 - r1 * CELL)]
 
 
-def to_4326(x, y):
-    s, t = osr.SpatialReference(), osr.SpatialReference()
-    s.ImportFromEPSG(3067)
-    t.ImportFromEPSG(4326)
-    for srs in (s, t):
-        srs.SetAxisMappingStrategy(osr.OAMS_TRADITIONAL_GIS_ORDER)
-    return osr.CoordinateTransformation(s, t).TransformPoint(x, y)[:2]
-
-
 def soil_array():
     soil = np.array([[c] * NCOLS for c in ROW_SOIL], "int16")
     soil[:, 6:] = 0
@@ -287,7 +278,7 @@ def test_coarser_soil_raster_is_aligned(run_alg, data):
 
 def test_polygon_soil_in_another_crs(run_alg, data):
     # one polygon per soil row, corners given in EPSG:4326, on land columns 0-5
-    rings = [[to_4326(*p) for p in cells(0, 6, r, r + 1)] for r in range(NROWS)]
+    rings = [[gisdata.transform_xy(*p) for p in cells(0, 6, r, r + 1)] for r in range(NROWS)]
     vec = make_polygons(data["tmp"] / "soil4326.gpkg", rings, {"code": (ogr.OFTInteger, ROW_SOIL)}, epsg=4326)
     p = params(data, OUTPUT_RESISTANCE=str(data["tmp"] / "v.tif"), OUTPUT_REASON=str(data["tmp"] / "vr.tif"))
     del p["SOIL"]
@@ -387,7 +378,7 @@ def test_bad_input_clear_error(run_alg, data, case, words):
 
 
 def test_geographic_dem_reprojected_on_request(run_alg, data):
-    lon, lat = to_4326(X0, Y0)
+    lon, lat = gisdata.transform_xy(X0, Y0)
     dem = make_raster(data["tmp"] / "geo.tif", np.ones((6, 8), "float32"), x0=lon, y0=lat, cell=0.0002, epsg=4326,
                       nodata=-9999.0)
     out = run_alg("costsurface", params(data, DEM=dem, REPROJECT_DEM=True, WATER=None, DISADVANTAGE=None,

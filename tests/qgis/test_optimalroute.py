@@ -12,6 +12,7 @@ from terrain_mobility.algorithms import raster_io as rio
 from terrain_mobility.model import route as mroute
 from terrain_mobility.model.machine import machine_summary
 from terrain_mobility.model.machine_io import preset_ids, preset_machine
+from tests import gisdata
 
 gdal.UseExceptions()
 
@@ -150,17 +151,7 @@ def test_end_on_nodata_says_so(run_alg, rasters):
 
 
 def test_points_in_another_crs_are_reprojected(run_alg, rasters):
-    src, dst = osr.SpatialReference(), osr.SpatialReference()
-    src.ImportFromEPSG(3067)
-    dst.ImportFromEPSG(4326)
-    for s in (src, dst):
-        s.SetAxisMappingStrategy(osr.OAMS_TRADITIONAL_GIS_ORDER)
-    ct = osr.CoordinateTransformation(src, dst)
-
-    def to_wgs(x, y):
-        lon, lat, _ = ct.TransformPoint(x, y)
-        return lon, lat
-
+    to_wgs = gisdata.transform_xy
     _, a = run(run_alg, rasters, points([(5, 5)]), points([(5, 35)]))
     _, b = run(run_alg, rasters, points([(5, 5)], "EPSG:4326", to_wgs), points([(5, 35)], "EPSG:4326", to_wgs))
     assert b[0]["status"] == "ok"
