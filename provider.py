@@ -25,10 +25,13 @@ class TerrainMobilityProvider(QgsProcessingProvider):
         return list(RASTER_EXTENSIONS)  # every raster output is a GeoTIFF
 
     def loadAlgorithms(self):  # noqa: N802
-        from .algorithms import ALGORITHMS
-        from .algorithms.models import load_models
+        from .model import timing
 
-        for cls in ALGORITHMS:
-            self.addAlgorithm(cls())
-        for model in load_models():  # shipped graphical-modeller chains (resources/models)
-            self.addAlgorithm(model)
+        with timing.phase("plugin load (imports, algorithms, models)"):
+            from .algorithms import ALGORITHMS
+            from .algorithms.models import load_models
+
+            for cls in ALGORITHMS:
+                self.addAlgorithm(cls())
+            for model in load_models():  # shipped graphical-modeller chains (resources/models)
+                self.addAlgorithm(model)

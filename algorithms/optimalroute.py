@@ -32,6 +32,7 @@ from qgis.core import (
 
 from ..i18n_support import tr, tr_noop
 from ..model import route as mroute
+from ..model import timing
 from ..model.machine import Machine, machine_summary
 from . import field_types as ft
 from . import raster_io as rio
@@ -163,6 +164,13 @@ class OptimalRouteAlgorithm(PipelineAlgorithm):
                             alternatives, rx.corridor_pct(self, p, ctx))
 
     def execute(self, req: RouteRequest, run):
+        timing.gap("start-up to execute (QGIS, Processing, parameters)")
+        try:
+            return self._execute(req, run)
+        finally:
+            timing.write()
+
+    def _execute(self, req: RouteRequest, run):
         feedback = run.feedback
         with run.step(tr("Reading the DEM and the resistance"), 0, 10):
             rasters = rc.read_route_rasters(self, run.parameters, run.context, run.workdir)
@@ -172,8 +180,9 @@ class OptimalRouteAlgorithm(PipelineAlgorithm):
                                  "F_min = {6:.2f} kN.").format(grid.xsize, grid.ysize, grid.cell_size_x,
                                                                 grid.cell_size_y, summary["W_TOTAL_KN"],
                                                                 summary["NET_POWER_KW"], summary["F_MIN_KN"]))
-            surface = rc.route_surface(self, req.machine, summary, rasters, req.neighbours, req.cost_kind,
-                                       req.lateral_limit_deg)
+            with timing.phase("prepare surface (heights, F_b, gradients)"):
+                surface = rc.route_surface(self, req.machine, summary, rasters, req.neighbours, req.cost_kind,
+                                           req.lateral_limit_deg)
             components = rx.read_components(self, run.parameters, run.context, grid, run.workdir, rasters.fb,
                                             feedback)
         with run.step(tr("Start and end points on the grid"), 10, 12):
@@ -190,14 +199,16 @@ class OptimalRouteAlgorithm(PipelineAlgorithm):
             end_cells = [c if c else (-1, -1) for _, c, _ in ends]
             # The accumulated-cost and backlink rasters need the whole grid searched.
             want_rasters = any(run.paths.get(name) for name in (OUTPUT_ACCUMULATED, OUTPUT_BACKLINK))
-            routes, acc = self._search(run, surface, start_cells, end_cells, req.every_end, bool(want_rasters))
+            with timing.phase("search"):
+                routes, acc = self._search(run, surface, start_cells, end_cells, req.every_end, bool(want_rasters))
         if req.alternatives:
             with run.step(tr("Searching the alternative routes"), 85, 88):
                 routes = self._alternatives(run, surface, routes, start_cells, end_cells, req.alternatives)
         with run.step(tr("Writing the routes"), 88, 89):
             extended = bool(req.alternatives) or self.is_set(run.parameters, rx.OUTPUT_SEGMENTS)
-            dest, written = self._write_routes(run, routes, starts, ends, surface, grid, rasters.crs, rasters,
-                                               extended)
+            with timing.phase("write routes"):
+                dest, written = self._write_routes(run, routes, starts, ends, surface, grid, rasters.crs, rasters,
+                                                   extended)
         with run.step(tr("Writing the route segments"), 89, 90):
             seg_dest = rx.write_segments(run, written, surface, components, grid.geotransform, rasters.crs)
         if req.corridor_pct is not None:
@@ -205,7 +216,8 @@ class OptimalRouteAlgorithm(PipelineAlgorithm):
                 rx.write_corridor(run, surface, start_cells, end_cells, req.corridor_pct, grid)
         if want_rasters:  # optional, off by default: no whole-grid arrays without them
             with run.step(tr("Writing the accumulated cost and backlink rasters"), 96, 100):
-                self._write_rasters(run, req, acc, surface, grid)
+                with timing.phase("write ACCUMULATED and BACKLINK"):
+                    self._write_rasters(run, req, acc, surface, grid)
         self.style_sink_on_completion(run.context, dest, rc.routes_style)
         out = {OUTPUT_ROUTES: dest, **run.written}
         if seg_dest:

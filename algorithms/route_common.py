@@ -33,6 +33,7 @@ from qgis.core import (
 
 from ..i18n_support import tr, tr_noop
 from ..model import route as mroute
+from ..model import timing
 from ..model.errors import ModelInputError
 from ..model.parameters import DEFAULTS
 from . import field_types as ft
@@ -138,6 +139,11 @@ def read_aligned(alg, parameters, name, context, grid, workdir, resampling="near
 
 def read_route_rasters(alg, parameters, context, workdir) -> RouteRasters:
     """The DEM (projected CRS required; its grid), RESISTANCE and the optional DISADVANTAGE on it."""
+    with timing.phase("read rasters"):
+        return _read_route_rasters(alg, parameters, context, workdir)
+
+
+def _read_route_rasters(alg, parameters, context, workdir) -> RouteRasters:
     dem_layer = alg.parameterAsRasterLayer(parameters, DEM, context)
     alg.require_projected(dem_layer, "DEM")
     dem_path = alg.raster_source(parameters, DEM, context)

@@ -28,6 +28,7 @@ and of the pair ratios.  Peak memory: the largest resident set of the process tr
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import platform
@@ -46,19 +47,57 @@ END = (1286 + 190, 2394 + 190)     # ≈ 2015 m away
 QGIS_PROCESS = os.environ.get("TM_QGIS_PROCESS", "/usr/bin/qgis_process.bin")
 
 
-def timed(cmd, env=None):
-    """(wall seconds, peak RSS MB, return code) of one whole process run."""
+def timed(cmd, env=None, profile=None):
+    """(wall seconds, peak RSS MB, return code, CPU seconds user+sys, phases) of one whole process
+    run; ``profile``: a file for the plugin's phase timings (model/timing.py, TM_PROFILE), then
+    ``phases`` = [[name, cpu_s, wall_s], ...] with the rest of the process's CPU as the last phase."""
+    env = dict(env or os.environ)
+    if profile:
+        env[PROFILE_ENV] = str(profile)
+        with contextlib.suppress(OSError):
+            os.remove(profile)
     t = time.perf_counter()
-    r = subprocess.run(["/usr/bin/time", "-f", "%M", *cmd], capture_output=True, text=True, env=env)
+    r = subprocess.run(["/usr/bin/time", "-f", "%M %U %S", *cmd], capture_output=True, text=True, env=env)
     wall = time.perf_counter() - t
     tail = r.stderr.strip().splitlines()
     try:
-        rss = int(tail[-1]) / 1024.0
+        rss, user, system = tail[-1].split()
+        rss, cpu = int(rss) / 1024.0, float(user) + float(system)
     except (IndexError, ValueError):
-        rss = float("nan")
+        rss = cpu = float("nan")
     if r.returncode:
         sys.stderr.write(r.stdout[-2000:] + r.stderr[-3000:])
-    return wall, rss, r.returncode
+    phases = []
+    if profile and os.path.exists(profile):
+        with open(profile) as f:
+            phases = json.load(f)["phases"]
+        rest_cpu = cpu - sum(p[1] for p in phases)
+        rest_wall = wall - sum(p[2] for p in phases)
+        phases.append([REST_PHASE, max(0.0, rest_cpu), max(0.0, rest_wall)])
+    return wall, rss, r.returncode, cpu, phases
+
+
+PROFILE_ENV = "TM_PROFILE"
+REST_PHASE = "results, clean-up and exit (the rest of the process)"
+
+
+def phase_table(runs):
+    """Markdown rows of the median CPU and wall seconds per phase over ``runs`` (timed() tuples)."""
+    names = []
+    for run in runs:
+        for name, _c, _w in run[4]:
+            if name not in names:
+                names.append(name)
+    if not names:
+        return []
+    rows = ["| phase | CPU s (median) | wall s (median) |", "|---|---|---|"]
+    for name in names:
+        cpu = [next((p[1] for p in r[4] if p[0] == name), 0.0) for r in runs]
+        wall = [next((p[2] for p in r[4] if p[0] == name), 0.0) for r in runs]
+        rows.append(f"| {name} | {statistics.median(cpu):.2f} | {statistics.median(wall):.2f} |")
+    rows.append(f"| **whole process** | **{statistics.median(r[3] for r in runs):.2f}** | "
+                f"**{statistics.median(r[0] for r in runs):.2f}** |")
+    return rows
 
 
 def prepare(tmp: Path):
@@ -151,14 +190,15 @@ def commands(p, tmp: Path):
     }
 
 
-def measure(ours, env, grass, runs, warmup=True):
-    """Interleaved runs after one warm-up of each: per run (wall, rss) of ours and GRASS."""
+def measure(ours, env, grass, runs, warmup=True, profile=None):
+    """Interleaved runs after one warm-up of each: per run timed() of ours (with the phase
+    timings in ``profile``) and of GRASS."""
     if warmup:  # the first run compiles the numba kernels into the benchmark's cache
         timed(ours, env)
         timed(grass, grass_env())
     a, b = [], []
     for _ in range(runs):
-        a.append(timed(ours, env))
+        a.append(timed(ours, env, profile))
         b.append(timed(grass, grass_env()))
     return a, b
 
@@ -180,8 +220,9 @@ def main():
             ours, env, grass = cmds[job]
             scipy = job == "scipy"  # minutes per run: fewer runs, no warm-up (nothing to compile)
             results[job] = measure(ours, env, grass, max(1, min(args.runs, 2)) if scipy else args.runs,
-                                   warmup=not scipy)
+                                   warmup=not scipy, profile=tmp / f"phases_{job}.json")
             print(job, json.dumps(results[job]), flush=True)
+            print("\n".join(phase_table(results[job][0])), flush=True)
     load1 = os.getloadavg()
     head = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True,
                           text=True).stdout.strip()
@@ -201,19 +242,26 @@ def main():
         "timed. DEM 4788×2572 = 12.3 Mcells (7.5 m), constant F_b = 0.1·W / friction 1, start "
         f"{START}, end {END}.",
         "",
-        "| job | ours median (s) | ours peak RSS (MB) | r.walk median (s) | r.walk RSS (MB) | "
-        "ratio (median of pairs) | pairs |",
-        "|---|---|---|---|---|---|---|",
+        "| job | ours median (s) | ours CPU (s) | ours peak RSS (MB) | r.walk median (s) | r.walk CPU (s) | "
+        "r.walk RSS (MB) | ratio (median of pairs) | CPU ratio | pairs |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for job, (a, b) in results.items():
         ratios = [x[0] / y[0] for x, y in zip(a, b)]
+        cpu_ratios = [x[3] / y[3] for x, y in zip(a, b)]
         ok = all(x[2] == 0 for x in a) and all(y[2] == 0 for y in b)
-        lines.append(f"| {names[job]} | {med(x[0] for x in a):.2f} | {max(x[1] for x in a):.0f} | "
-                     f"{med(y[0] for y in b):.2f} | {max(y[1] for y in b):.0f} | **{med(ratios):.2f}×** "
-                     f"({min(ratios):.2f}–{max(ratios):.2f}) | {len(ratios)}{'' if ok else ', a run FAILED'} |")
+        lines.append(f"| {names[job]} | {med(x[0] for x in a):.2f} | {med(x[3] for x in a):.2f} | "
+                     f"{max(x[1] for x in a):.0f} | {med(y[0] for y in b):.2f} | {med(y[3] for y in b):.2f} | "
+                     f"{max(y[1] for y in b):.0f} | **{med(ratios):.2f}×** ({min(ratios):.2f}–{max(ratios):.2f}) | "
+                     f"{med(cpu_ratios):.2f}× | {len(ratios)}{'' if ok else ', a run FAILED'} |")
     lines += ["", "Raw wall seconds (ours / r.walk):", ""]
     for job, (a, b) in results.items():
         lines.append(f"* {job}: {[round(x[0], 2) for x in a]} / {[round(y[0], 2) for y in b]}")
+    for job, (a, _b) in results.items():
+        rows = phase_table(a)
+        if rows:
+            lines += ["", f"Phases of ours, {job} (model/timing.py with {PROFILE_ENV}; CPU = all threads; "
+                      "median of the runs):", ""] + rows
     text = "\n".join(lines) + "\n"
     Path(args.out).write_text(text)
     print(text)

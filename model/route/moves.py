@@ -30,6 +30,7 @@ from typing import NamedTuple, Sequence, Tuple
 
 import numpy as np
 
+from .. import timing
 from ..parameters import DEFAULTS, ModelParameters
 from ..slope import lateral_inclination_deg, slope_resistance_coeff
 from .surface import CODE_OF_OFFSET, LOAD_STATES, RouteSurface, crossed_cells, direction_offsets, move_geometry
@@ -322,6 +323,11 @@ def route_statistics(surface: RouteSurface, path: Sequence[Tuple[int, int]]) -> 
     ``max_lateral_deg`` (max lateral inclination at either end of any move),
     ``mean_speed_m_s`` (surface length / time), ``n_moves``, ``all_go``.
     """
+    with timing.phase("route extraction"):
+        return _route_statistics(surface, path)
+
+
+def _route_statistics(surface: RouteSurface, path: Sequence[Tuple[int, int]]) -> dict:
     r, c, d = path_moves(path)
     if d.size == 0:
         return dict(cost=0.0, length_m=0.0, surface_length_m=0.0, energy_kj=0.0, time_s=0.0,

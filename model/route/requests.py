@@ -17,6 +17,7 @@ from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
+from .. import timing
 from ..errors import ModelInputError
 from ..slope import slope_resistance_coeff
 from .moves import MoveCoefficients, route_statistics
@@ -203,7 +204,8 @@ def route_point_to_point(surface: RouteSurface, start, end, *, engine: str = "au
             box = (0, nr, 0, nc)  # more than half the grid: search it all at once
         whole = box == (0, nr, 0, nc)
         r0, c0 = box[0], box[2]
-        sub = surface if whole else sub_surface(surface, *box)
+        with timing.phase("window cut"):
+            sub = surface if whole else sub_surface(surface, *box)
         step = 1.0 if whole else done + 0.5 * (1.0 - done)
         acc = accumulate(sub, [(sr - r0, sc - c0)], targets=[(er - r0, ec - c0)], cost_limit=cost_limit,
                          engine=engine, table=True, progress=prog.sub(done, step))

@@ -20,6 +20,7 @@ from typing import Callable, List, Optional, Sequence, Tuple
 
 import numpy as np
 
+from .. import timing
 from . import _numba_kernels as nk
 from .moves import MoveCoefficients, kernel_geometry, move_cost_grid
 from .surface import CODE_OF_OFFSET, OFFSETS, RouteSurface, crossed_cells, direction_offsets, plain_pages_call
@@ -238,11 +239,13 @@ def _accumulate_table(s: RouteSurface, src, reverse, targets, limit, progress: P
     w_min·(1 − DINITZ_MARGIN) from the table's smallest positive entry; when ⌈w_max/Δ⌉ + 2 exceeds
     DINITZ_MAX_BUCKETS the radix-heap Dijkstra over the same table."""
     nr, nc = s.shape
-    w, w_min, w_max = _fill_table(s, reverse, progress.sub(0.0, TABLE_SHARE))
+    with timing.phase("move-cost table"):
+        w, w_min, w_max = _fill_table(s, reverse, progress.sub(0.0, TABLE_SHARE))
     if not np.isfinite(w_min):  # no finite move at all
         w_min = w_max = 1.0
     search = progress.sub(TABLE_SHARE, 1.0)
-    out = _run_dinitz(s, src, reverse, targets, limit, w, w_min, w_max, search)
+    with timing.phase("bucket search"):
+        out = _run_dinitz(s, src, reverse, targets, limit, w, w_min, w_max, search)
     if out is None:
         cost = np.full(nr * nc, np.inf)
         back = np.full(nr * nc, -1, dtype=np.int8)
@@ -346,9 +349,11 @@ def _accumulate_scipy(s: RouteSurface, src, reverse, limit, progress: Progress):
     from scipy.sparse.csgraph import dijkstra
 
     nr, nc = s.shape
-    graph = _csr_graph(s, reverse, progress.sub(0.0, 0.5))
-    dist, pred, _ = dijkstra(graph, directed=True, indices=src, return_predecessors=True,
-                             min_only=True, limit=limit)
+    with timing.phase("scipy graph (CSR)"):
+        graph = _csr_graph(s, reverse, progress.sub(0.0, 0.5))
+    with timing.phase("scipy dijkstra"):
+        dist, pred, _ = dijkstra(graph, directed=True, indices=src, return_predecessors=True,
+                                 min_only=True, limit=limit)
     del graph
     n = nr * nc
     back = np.full(n, -1, dtype=np.int8)
@@ -409,6 +414,11 @@ def trace_path(acc: Accumulation, row: int, col: int) -> Optional[List[Tuple[int
 
     Forward accumulation: [source, …, (row, col)].  Reverse: [(row, col), …, source].
     """
+    with timing.phase("route extraction"):
+        return _trace_path(acc, row, col)
+
+
+def _trace_path(acc: Accumulation, row: int, col: int) -> Optional[List[Tuple[int, int]]]:
     nr, nc = acc.cost.shape
     if not (0 <= row < nr and 0 <= col < nc) or not np.isfinite(acc.cost[row, col]):
         return None
