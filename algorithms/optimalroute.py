@@ -172,22 +172,33 @@ class OptimalRouteAlgorithm(PipelineAlgorithm):
 
     def _execute(self, req: RouteRequest, run):
         feedback = run.feedback
+        p, ctx = run.parameters, run.context
+        want_rasters = bool(any(run.paths.get(name) for name in (OUTPUT_ACCUMULATED, OUTPUT_BACKLINK)))
         with run.step(tr("Reading the DEM and the resistance"), 0, 10):
-            rasters = rc.read_route_rasters(self, run.parameters, run.context, run.workdir)
-            grid = rasters.grid
+            grid, crs = rc.route_grid(self, p, ctx)
             summary = machine_summary(req.machine)
             feedback.pushInfo(tr("Grid: {0} × {1} cells of {2:g} × {3:g} m; W = {4:.1f} kN, P_net = {5:.1f} kW, "
                                  "F_min = {6:.2f} kN.").format(grid.xsize, grid.ysize, grid.cell_size_x,
                                                                 grid.cell_size_y, summary["W_TOTAL_KN"],
                                                                 summary["NET_POWER_KW"], summary["F_MIN_KN"]))
-            with timing.phase("prepare surface (heights, F_b, gradients)"):
-                surface = rc.route_surface(self, req.machine, summary, rasters, req.neighbours, req.cost_kind,
-                                           req.lateral_limit_deg)
-            components = rx.read_components(self, run.parameters, run.context, grid, run.workdir, rasters.fb,
-                                            feedback)
+            starts = self._points(p, START_POINTS, ctx, crs, grid, feedback)
+            ends = self._points(p, END_POINTS, ctx, crs, grid, feedback)
+            # One start and one end, no rasters, no corridor, no alternatives: the windowed
+            # point-to-point search, which reads only its windows of the rasters.
+            windows = None
+            if (not want_rasters and req.corridor_pct is None and not req.alternatives and len(starts) == 1
+                    and len(ends) == 1 and starts[0][1] and ends[0][1]):
+                windows = rc.RouteWindows.open(self, p, ctx, run.workdir, grid, crs)
+            if windows is not None:
+                rasters = windows
+                surface = windows.surface(self, req.machine, summary, req.neighbours, req.cost_kind,
+                                          req.lateral_limit_deg)
+            else:
+                rasters = rc.read_route_rasters(self, p, ctx, run.workdir, (grid, crs))
+                with timing.phase("prepare surface (heights, F_b, gradients)"):
+                    surface = rc.route_surface(self, req.machine, summary, rasters, req.neighbours, req.cost_kind,
+                                               req.lateral_limit_deg)
         with run.step(tr("Start and end points on the grid"), 10, 12):
-            starts = self._points(run.parameters, START_POINTS, run.context, rasters.crs, grid, feedback)
-            ends = self._points(run.parameters, END_POINTS, run.context, rasters.crs, grid, feedback)
             for _fid, cell, problem in ends:  # start problems are reported with their route
                 why = problem or surface.cell_problem(*cell)
                 if why:
@@ -198,19 +209,33 @@ class OptimalRouteAlgorithm(PipelineAlgorithm):
             start_cells = [c if c else (-1, -1) for _, c, _ in starts]
             end_cells = [c if c else (-1, -1) for _, c, _ in ends]
             # The accumulated-cost and backlink rasters need the whole grid searched.
-            want_rasters = any(run.paths.get(name) for name in (OUTPUT_ACCUMULATED, OUTPUT_BACKLINK))
             with timing.phase("search"):
-                routes, acc = self._search(run, surface, start_cells, end_cells, req.every_end, bool(want_rasters))
+                routes, acc = self._search(run, surface, start_cells, end_cells, req.every_end, want_rasters)
+        # the segments' force components: on the grid, or on the last window of a windowed search
+        box, fb = None, getattr(rasters, "fb", None)
+        if windows is not None:
+            box, fb = routes[0].window, None
+            if box is None:  # no route: only the bands are checked
+                (sr, sc) = starts[0][1]
+                box = (sr, sr + 1, sc, sc + 1)
+            else:  # the last window read holds the box (and its one-cell halo)
+                r0, c0 = box[0] - windows.origin[0], box[2] - windows.origin[1]
+                fb = windows.last["fb"][r0:r0 + box[1] - box[0], c0:c0 + box[3] - box[2]]
+        components = rx.read_components(self, p, ctx, grid, run.workdir, fb, feedback, box=box)
         if req.alternatives:
             with run.step(tr("Searching the alternative routes"), 85, 88):
                 routes = self._alternatives(run, surface, routes, start_cells, end_cells, req.alternatives)
         with run.step(tr("Writing the routes"), 88, 89):
             extended = bool(req.alternatives) or self.is_set(run.parameters, rx.OUTPUT_SEGMENTS)
             with timing.phase("write routes"):
-                dest, written = self._write_routes(run, routes, starts, ends, surface, grid, rasters.crs, rasters,
-                                                   extended)
+                dest, written = self._write_routes(run, routes, starts, ends, surface, grid, crs, rasters, extended)
         with run.step(tr("Writing the route segments"), 89, 90):
-            seg_dest = rx.write_segments(run, written, surface, components, grid.geotransform, rasters.crs)
+            if windows is not None:  # cut on the last window's surface (its cells offset by the box)
+                seg_surface, offset = routes[0].window_surface, (box[0], box[2])
+            else:
+                seg_surface, offset = surface, (0, 0)
+            seg_dest = rx.write_segments(run, written, seg_surface, components, grid.geotransform, crs,
+                                         offset=offset)
         if req.corridor_pct is not None:
             with run.step(tr("Searching the corridor"), 90, 96):
                 rx.write_corridor(run, surface, start_cells, end_cells, req.corridor_pct, grid)
@@ -301,7 +326,7 @@ class OptimalRouteAlgorithm(PipelineAlgorithm):
                 n_ok += 1
                 f.setGeometry(rc.route_line(r.path, grid.geotransform))
                 values = ([sid, eid] + [float(r.stats[k]) for k in rc.ROUTE_STAT_FIELDS]
-                          + ["ok", "", rc.route_max_p_nogo(rasters, r.path)])
+                          + ["ok", "", rasters.route_max_p_nogo(r.path)])
                 written.append((n, r.path))
             else:
                 msg = self._message(r.message, starts, ends, r, surface)

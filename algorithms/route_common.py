@@ -126,6 +126,14 @@ class RouteRasters(NamedTuple):
     """Coefficient of disadvantage, inf = forbidden (nodata); None without DISADVANTAGE."""
     p_nogo: Optional[np.ndarray] = None
     """P(no-go) of the cells (NaN = nodata); None without P_NOGO.  Cells above MAX_P_NOGO are in ``fb`` as inf."""
+    minima: Optional[Tuple[float, float]] = None
+    """(smallest F_b of RESISTANCE's valid cells, smallest coefficient of DISADVANTAGE's valid cells or 1):
+    the cost bound of point-to-point windows (RouteSurface.bound_minima), as RouteWindows takes them from
+    GDAL, so that reading whole or by windows searches the same windows."""
+
+    def route_max_p_nogo(self, path) -> Optional[float]:
+        """The largest P(no-go) of the cells of a route's ``path`` [(row, col)], None without P_NOGO."""
+        return route_max_p_nogo(self, path)
 
 
 def read_aligned(alg, parameters, name, context, grid, workdir, resampling="nearest"):
@@ -137,18 +145,27 @@ def read_aligned(alg, parameters, name, context, grid, workdir, resampling="near
         alg.fail(tr("{0}: {1}").format(name, str(exc)))
 
 
-def read_route_rasters(alg, parameters, context, workdir) -> RouteRasters:
-    """The DEM (projected CRS required; its grid), RESISTANCE and the optional DISADVANTAGE on it."""
-    with timing.phase("read rasters"):
-        return _read_route_rasters(alg, parameters, context, workdir)
-
-
-def _read_route_rasters(alg, parameters, context, workdir) -> RouteRasters:
+def route_grid(alg, parameters, context):
+    """(the grid of the DEM, its CRS); a DEM that is not in a projected CRS is refused."""
     dem_layer = alg.parameterAsRasterLayer(parameters, DEM, context)
     alg.require_projected(dem_layer, "DEM")
+    try:
+        return rio.grid_from_raster(alg.raster_source(parameters, DEM, context)), dem_layer.crs()
+    except rio.RasterIOError as exc:
+        alg.fail(tr("DEM: {0}").format(str(exc)))
+
+
+def read_route_rasters(alg, parameters, context, workdir, grid_crs=None) -> RouteRasters:
+    """The DEM (projected CRS required; its grid), RESISTANCE and the optional DISADVANTAGE on it
+    (``grid_crs``: the :func:`route_grid` when already known)."""
+    with timing.phase("read rasters"):
+        return _read_route_rasters(alg, parameters, context, workdir, grid_crs or route_grid(alg, parameters, context))
+
+
+def _read_route_rasters(alg, parameters, context, workdir, grid_crs) -> RouteRasters:
+    grid, crs = grid_crs
     dem_path = alg.raster_source(parameters, DEM, context)
     try:
-        grid = rio.grid_from_raster(dem_path)
         dem, dem_nd = rio.read_full(rio.align_raster(dem_path, grid, "bilinear", workdir=workdir))
     except rio.RasterIOError as exc:
         alg.fail(tr("DEM: {0}").format(str(exc)))
@@ -157,18 +174,108 @@ def _read_route_rasters(alg, parameters, context, workdir) -> RouteRasters:
         alg.fail(tr("DEM: every cell is nodata; give a DEM with heights."))
     res, res_nd = read_aligned(alg, parameters, RESISTANCE, context, grid, workdir)
     fb = np.where(res_nd, np.inf, res.astype(float))
-    _refuse_negative(alg, RESISTANCE, fb, tr("a horizontal resistance F_b is ≥ 0 kN (use the cost surface's "
-                                             "OUTPUT_RESISTANCE)"))
+    fb_min = _refuse_negative(alg, RESISTANCE, fb, tr("a horizontal resistance F_b is ≥ 0 kN (use the cost "
+                                                      "surface's OUTPUT_RESISTANCE)"))
     if not np.isfinite(fb).any():
         alg.fail(tr("RESISTANCE has no passable cell: every cell is no-go or nodata. Look at the cost "
                     "surface's reason raster (OUTPUT_REASON) to see which limit fails (e.g. snow too deep)."))
     fb, p_nogo = risk_mask(alg, parameters, context, grid, workdir, fb)
-    dis = None
+    dis, k_min = None, 1.0
     if alg.is_set(parameters, DISADVANTAGE):
         d, d_nd = read_aligned(alg, parameters, DISADVANTAGE, context, grid, workdir)
         dis = np.where(d_nd, np.inf, d.astype(float))
-        _refuse_negative(alg, DISADVANTAGE, dis, tr("a coefficient of disadvantage is 0 … ∞"))
-    return RouteRasters(grid, dem_layer.crs(), z, fb, dis, p_nogo)
+        k_min = _refuse_negative(alg, DISADVANTAGE, dis, tr("a coefficient of disadvantage is 0 … ∞"))
+    return RouteRasters(grid, crs, z, fb, dis, p_nogo, (fb_min, k_min))
+
+
+class RouteWindows:
+    """The route rasters of :func:`read_route_rasters` read window by window (GDAL windowed reads)
+    for the point-to-point search of one start–end pair (:class:`model.route.WindowedSurface`):
+    the cost no longer grows with the grid.  The same values as the whole-raster read: rasters not
+    on the DEM grid are aligned as warped VRTs (nearest neighbour, as :func:`read_aligned`), read
+    by windows too.  :meth:`open` returns None when a whole-raster check would refuse the run
+    (negative values, probabilities outside 0 … 1): then the caller reads the rasters whole, which
+    fails with the usual message.  ``last`` holds the arrays of the last window read (with
+    ``origin``), for the route's P(no-go)."""
+
+    def __init__(self, grid, crs, dem, res, dis, p_nogo, max_p_nogo, minima):
+        self.grid, self.crs = grid, crs
+        self.paths = {"dem": dem, "res": res, "dis": dis, "p_nogo": p_nogo}
+        self.max_p_nogo = max_p_nogo
+        self.minima = minima
+        self.last = None
+        self.origin = (0, 0)
+
+    @classmethod
+    def open(cls, alg, parameters, context, workdir, grid, crs) -> Optional[RouteWindows]:
+        def aligned(name):
+            path = alg.raster_source(parameters, name, context)
+            try:
+                return rio.aligned_view(path, grid, "nearest", workdir=workdir)[0]
+            except rio.RasterIOError as exc:
+                alg.fail(tr("{0}: {1}").format(name, str(exc)))
+
+        with timing.phase("read rasters"):
+            dem = alg.raster_source(parameters, DEM, context)
+            res = aligned(RESISTANCE)
+            res_range = rio.band_min_max(res)
+            if res_range is None or res_range[0] < 0:
+                return None  # no passable cell or a negative F_b: refused by the whole-raster read
+            dis = aligned(DISADVANTAGE) if alg.is_set(parameters, DISADVANTAGE) else None
+            k_min = 1.0
+            if dis is not None:
+                dis_range = rio.band_min_max(dis)
+                if dis_range is not None and dis_range[0] < 0:
+                    return None
+                k_min = dis_range[0] if dis_range is not None else np.inf
+            p_nogo, limit = None, None
+            if alg.is_set(parameters, P_NOGO):
+                p_nogo = aligned(P_NOGO)
+                p_range = rio.band_min_max(p_nogo)
+                if p_range is not None and (p_range[0] < 0 or p_range[1] > 1):
+                    return None
+                limit = alg.parameterAsDouble(parameters, MAX_P_NOGO, context)
+        return cls(grid, crs, dem, res, dis, p_nogo, limit, (res_range[0], k_min))
+
+    def surface(self, alg, machine, summary, neighbours, cost_kind, lateral_limit_deg, load_state=None):
+        """The :class:`model.route.WindowedSurface` of :func:`route_surface` on these windows."""
+        grid = self.grid
+        try:
+            return mroute.WindowedSurface(
+                (grid.ysize, grid.xsize), (grid.cell_size_x, grid.cell_size_y), self.read, self.minima,
+                **surface_options(machine, summary, neighbours, cost_kind, lateral_limit_deg, load_state))
+        except ModelInputError:
+            raise
+        except ValueError as exc:
+            alg.fail(str(exc))
+
+    def route_max_p_nogo(self, path) -> Optional[float]:
+        """The largest P(no-go) of the cells of ``path`` (inside the last window), None without P_NOGO."""
+        if self.last is None or self.last["p_nogo"] is None or not len(path):
+            return None
+        rows, cols = (np.asarray(path) - np.asarray(self.origin)).T
+        return float(np.nanmax(self.last["p_nogo"][rows, cols]))
+
+    def read(self, r0, r1, c0, c1):
+        """(heights, F_b, coefficient of disadvantage or None) of rows r0:r1, columns c0:c1, with
+        the conventions of :func:`read_route_rasters` (NaN = DEM nodata, inf = no-go / forbidden)."""
+        with timing.phase("read rasters"):
+            box = (r0, c0, r1 - r0, c1 - c0)
+            dem, dem_nd = rio.read_box(self.paths["dem"], *box)
+            z = np.where(dem_nd, np.nan, dem.astype(float))
+            res, res_nd = rio.read_box(self.paths["res"], *box)
+            fb = np.where(res_nd, np.inf, res.astype(float))
+            p = None
+            if self.paths["p_nogo"] is not None:
+                pv, p_nd = rio.read_box(self.paths["p_nogo"], *box)
+                p = np.where(p_nd, np.nan, pv.astype(float))
+                fb = np.where(~(p <= self.max_p_nogo) & np.isfinite(fb), np.inf, fb)
+            dis = None
+            if self.paths["dis"] is not None:
+                d, d_nd = rio.read_box(self.paths["dis"], *box)
+                dis = np.where(d_nd, np.inf, d.astype(float))
+        self.last, self.origin = {"z": z, "fb": fb, "dis": dis, "p_nogo": p}, (r0, c0)
+        return z, fb, dis
 
 
 def risk_mask(alg, parameters, context, grid, workdir, fb):
@@ -193,18 +300,28 @@ def route_max_p_nogo(rasters: RouteRasters, path) -> Optional[float]:
     return float(np.nanmax(rasters.p_nogo[rows, cols]))
 
 
-def _refuse_negative(alg, name, values, rule) -> None:
-    """Fail naming raster parameter ``name`` when ``values`` (nodata = ±inf / NaN) has a negative value."""
-    low = float(np.fmin.reduce(values, axis=None)) if values.size else 0.0
+def _refuse_negative(alg, name, values, rule) -> float:
+    """Fail naming raster parameter ``name`` when ``values`` (nodata = ±inf / NaN) has a negative value;
+    else return the smallest value (inf when every cell is nodata)."""
+    low = float(np.fmin.reduce(values, axis=None)) if values.size else np.inf
     if low < 0:
         count = int(np.count_nonzero(values < 0))
         alg.fail(tr("{0}: {1} cell(s) are negative (lowest {2:g}); {3}. Set them to nodata (no-go) or fix "
                     "the raster.").format(name, count, low, rule))
+    return low
 
 
 def load_state_of(machine) -> str:
     """The driving-speed parameter set of a machine as it drives: "loaded" with a load, else "empty"."""
     return "loaded" if machine.effective_load_mass_kg > 0 else "empty"
+
+
+def surface_options(machine, summary, neighbours, cost_kind, lateral_limit_deg, load_state=None) -> dict:
+    """The keyword arguments of :func:`model.route.prepare_surface` for the machine (``summary`` =
+    machine_summary); ``load_state`` defaults to the machine's (:func:`load_state_of`)."""
+    return dict(weight_kn=summary["W_TOTAL_KN"], net_power_kw=summary["NET_POWER_KW"],
+                max_speed_m_s=machine.max_speed_m_s, neighbours=neighbours, cost=cost_kind,
+                lateral_limit_deg=lateral_limit_deg, load_state=load_state or load_state_of(machine))
 
 
 def route_surface(alg, machine, summary, rasters: RouteRasters, neighbours, cost_kind, lateral_limit_deg,
@@ -213,15 +330,15 @@ def route_surface(alg, machine, summary, rasters: RouteRasters, neighbours, cost
     rasters; ``load_state`` defaults to the machine's (:func:`load_state_of`)."""
     grid = rasters.grid
     try:
-        return mroute.prepare_surface(
-            rasters.z, rasters.fb, (grid.cell_size_x, grid.cell_size_y), weight_kn=summary["W_TOTAL_KN"],
-            net_power_kw=summary["NET_POWER_KW"], max_speed_m_s=machine.max_speed_m_s,
-            neighbours=neighbours, cost=cost_kind, lateral_limit_deg=lateral_limit_deg,
-            disadvantage=rasters.disadvantage, load_state=load_state or load_state_of(machine))
+        surface = mroute.prepare_surface(
+            rasters.z, rasters.fb, (grid.cell_size_x, grid.cell_size_y), disadvantage=rasters.disadvantage,
+            **surface_options(machine, summary, neighbours, cost_kind, lateral_limit_deg, load_state))
     except ModelInputError:
         raise  # carries its field: the algorithm names the parameter (pipeline.map_errors)
     except ValueError as exc:
         alg.fail(str(exc))
+    surface.bound_minima = rasters.minima
+    return surface
 
 
 # ------------------------------------------------------------------------------ search

@@ -115,9 +115,11 @@ def corridor_help() -> str:
 # ------------------------------------------------------------------------------ inputs
 
 
-def read_components(alg, parameters, context, grid, workdir, fb, feedback) -> Optional[dict]:
+def read_components(alg, parameters, context, grid, workdir, fb, feedback, box=None) -> Optional[dict]:
     """The COMPONENTS bands by name on the DEM grid (kN, NaN = nodata), or None when not set.
 
+    ``box`` = (r0, r1, c0, c1): only that window of the grid (the last window of a windowed
+    point-to-point search; ``fb`` is then that window's F_b), read by GDAL windowed reads.
     Fails naming COMPONENTS when a band is missing; warns where the components do not add up to
     the RESISTANCE raster (another cost surface's components)."""
     if not alg.is_set(parameters, COMPONENTS):
@@ -130,12 +132,18 @@ def read_components(alg, parameters, context, grid, workdir, fb, feedback) -> Op
                     "(bands {2}).").format(COMPONENTS, ", ".join(missing), ", ".join(COMPONENT_BANDS)))
     out = {}
     for name in COMPONENT_BANDS:
+        band = names.index(name) + 1
         try:
-            values, nd = rio.read_full(rio.align_raster(path, grid, "nearest", band=names.index(name) + 1,
-                                                        workdir=workdir))
+            if box is None:
+                values, nd = rio.read_full(rio.align_raster(path, grid, "nearest", band=band, workdir=workdir))
+            else:
+                view, vband = rio.aligned_view(path, grid, "nearest", band=band, workdir=workdir)
+                values, nd = rio.read_box(view, box[0], box[2], box[1] - box[0], box[3] - box[2], band=vband)
         except rio.RasterIOError as exc:
             alg.fail(tr("{0}: {1}").format(COMPONENTS, str(exc)))
         out[name] = np.where(nd, np.nan, values.astype(float))
+    if fb is None:
+        return out
     total = sum(np.nan_to_num(out[n]) for n in COMPONENT_BANDS)
     go = np.isfinite(fb)
     off = go & (np.abs(total - fb) > 1e-4 * np.maximum(fb, 1.0))
@@ -149,8 +157,11 @@ def read_components(alg, parameters, context, grid, workdir, fb, feedback) -> Op
 # ------------------------------------------------------------------------------ outputs
 
 
-def write_segments(run, routes, surface, components, geotransform, crs) -> Optional[str]:
-    """OUTPUT_SEGMENTS of ``routes`` [(route feature id, path)] (None when not asked for)."""
+def write_segments(run, routes, surface, components, geotransform, crs, offset=(0, 0)) -> Optional[str]:
+    """OUTPUT_SEGMENTS of ``routes`` [(route feature id, path)] (None when not asked for).
+
+    ``surface`` and ``components`` may be a window of the grid whose cell (0, 0) is the grid's
+    ``offset`` = (row, col) (the last window of a windowed point-to-point search)."""
     if not run.alg.is_set(run.parameters, OUTPUT_SEGMENTS):
         return None
     fields = QgsFields()
@@ -158,8 +169,10 @@ def write_segments(run, routes, surface, components, geotransform, crs) -> Optio
         fields.append(QgsField(name, kind))
     sink, dest = run.sink(OUTPUT_SEGMENTS, fields, QgsWkbTypes.LineString, crs)
     n = 0
+    r0, c0 = offset
     for route_id, path in routes:
-        for seg in mroute.route_segments(surface, path, components):
+        local = [(r - r0, c - c0) for r, c in path]
+        for seg in mroute.route_segments(surface, local, components):
             f = QgsFeature(fields)
             f.setGeometry(rc.route_line(path[seg["first_cell"]:seg["last_cell"] + 1], geotransform))
             values = [route_id] + [seg[name] for name, _kind in SEGMENT_FIELDS[1:]]

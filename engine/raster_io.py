@@ -56,10 +56,13 @@ __all__ = [
     "RasterIOError",
     "Window",
     "align_raster",
+    "aligned_view",
     "default_block_rows",
     "grid_from_raster",
     "process_blocks",
     "rasterize_polygons",
+    "band_min_max",
+    "read_box",
     "read_full",
     "read_metadata_item",
     "read_window",
@@ -356,6 +359,23 @@ def align_raster(src_path: str, grid: GridSpec, resampling: str = "nearest",
     return out_path
 
 
+def aligned_view(src_path: str, grid: GridSpec, resampling: str = "nearest", band: int = 1,
+                 workdir: str | None = None) -> tuple[str, int]:
+    """``(path, band)`` to read band ``band`` of ``src_path`` on ``grid`` window by window
+    (:func:`read_box`): the source itself when it lies on ``grid``, else a warped VRT of
+    :func:`align_raster` (band 1; the warp runs only for the windows read, with the values of
+    the whole-raster warp for ``"nearest"``)."""
+    ds = _open(src_path)
+    if band < 1 or band > ds.RasterCount:
+        raise RasterIOError(f"raster {src_path} has no band {band}")
+    src_grid = _grid_of(ds)
+    if src_grid.wkt:
+        _check_overlap(src_grid.bounds, src_grid.wkt, grid, f"raster {os.path.basename(str(src_path))}")
+    if src_grid.wkt and src_grid.same_as(grid):
+        return str(src_path), band
+    return align_raster(src_path, grid, resampling, band=band, workdir=workdir, fmt="VRT"), 1
+
+
 def _default_nodata(gdal_type: int) -> float:
     if gdal_type == gdal.GDT_Byte:
         return 255
@@ -473,6 +493,32 @@ def read_window(path_or_ds, row_off: int, n_rows: int, band: int = 1) -> tuple[n
     if arr is None:
         raise RasterIOError(f"cannot read rows {row_off}..{row_off + n_rows} of {ds.GetDescription()}")
     return arr, _band_mask(b, arr, 0, row_off, ds.RasterXSize, n_rows)
+
+
+def read_box(path_or_ds, row_off: int, col_off: int, n_rows: int, n_cols: int,
+             band: int = 1) -> tuple[np.ndarray, np.ndarray]:
+    """Rows ``row_off`` … ``row_off + n_rows``, columns ``col_off`` … ``col_off + n_cols`` of a band
+    as ``(array, nodata_mask)`` (a GDAL windowed read: only the blocks it covers are read)."""
+    ds = _open(path_or_ds) if isinstance(path_or_ds, (str, os.PathLike)) else path_or_ds
+    b = ds.GetRasterBand(band)
+    arr = b.ReadAsArray(int(col_off), int(row_off), int(n_cols), int(n_rows))
+    if arr is None:
+        raise RasterIOError(f"cannot read rows {row_off}..{row_off + n_rows}, columns {col_off}..{col_off + n_cols} "
+                            f"of {ds.GetDescription()}")
+    return arr, _band_mask(b, arr, int(col_off), int(row_off), int(n_cols), int(n_rows))
+
+
+def band_min_max(path: str, band: int = 1) -> tuple[float, float] | None:
+    """Exact (smallest, largest) value of the valid cells of a band (GDAL, no array in Python),
+    or None when the band has no valid cell."""
+    ds = _open(path)  # keep the dataset alive while its band is used
+    b = ds.GetRasterBand(band)
+    with _gdal_exceptions():
+        try:
+            lo, hi = b.ComputeRasterMinMax(False)
+        except RuntimeError:  # "no valid pixels found"
+            return None
+    return float(lo), float(hi)
 
 
 def read_block(inputs: Mapping[str, str], win: Window) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:

@@ -56,6 +56,7 @@ from .moves import (
 )
 from .requests import (
     Route,
+    bound_terms,
     nearest_end_accumulation,
     point_errors,
     point_problem,
@@ -82,6 +83,7 @@ from .surface import (
     DIRECTION_NAMES,
     OFFSETS,
     RouteSurface,
+    WindowedSurface,
     direction_offsets,
     prepare_surface,
     terrain_gradient,
@@ -104,6 +106,8 @@ __all__ = [
     "COST_KINDS",
     "CELL_PROBLEMS",
     "RouteSurface",
+    "WindowedSurface",
+    "bound_terms",
     "Accumulation",
     "Route",
     "MoveCoefficients",

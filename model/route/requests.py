@@ -22,9 +22,9 @@ from ..errors import ModelInputError
 from ..slope import slope_resistance_coeff
 from .moves import MoveCoefficients, route_statistics
 from .search import Accumulation, Progress, ProgressCallback, accumulate, trace_path
-from .surface import CELL_PROBLEMS, RouteSurface, sub_surface
+from .surface import CELL_PROBLEMS, RouteSurface, WindowedSurface, sub_surface
 
-__all__ = ["Route", "point_problem", "point_errors", "route_point_to_point", "route_cost_lower_bound",
+__all__ = ["Route", "bound_terms", "point_problem", "point_errors", "route_point_to_point", "route_cost_lower_bound",
            "routes_to_nearest_end", "routes_to_every_end", "nearest_end_accumulation", "routes_from_road_to_stands"]
 
 
@@ -40,6 +40,10 @@ class Route:
     status: str = "ok"
     message: str = ""
     error: Optional[ModelInputError] = None
+    window: Optional[Tuple[int, int, int, int]] = None
+    """Point to point: the box (r0, r1, c0, c1) of the last window searched (None otherwise)."""
+    window_surface: Optional[RouteSurface] = None
+    """Point to point: the surface of that window (cells offset by (r0, c0))."""
 
     @property
     def cost(self) -> float:
@@ -80,18 +84,27 @@ def _bound_terms(s: RouteSurface) -> Tuple[float, float]:
     Every go move a→b has ½(F_b(a) + F_b(b)) ≥ min F_b and k ≥ max(k_min, min k).  The
     slope part: μ_G(α) ≥ sin α + g with g = min over α of (μ_G(α) − sin α) (0 with the
     paper's table 3.1: the expulsive and steep-downhill pieces lie above sin α), so
-    s·F ≥ Δz·W + s·(F̄_b + g·W).
+    s·F ≥ Δz·W + s·(F̄_b + g·W).  min F_b and min k are the surface's ``bound_minima`` when
+    set (the minima of the whole rasters), else taken over its open cells.
     """
     if getattr(s, "_bounds", None) is None:
-        open_ = ~s.blocked
-        fb_min = float(np.min(s.resistance_kn, where=open_, initial=np.inf))
-        k_min = float(np.min(s.disadvantage, where=open_, initial=np.inf))
-        alpha = np.linspace(-90.0, 0.0, 90001)
-        g = float(np.min(slope_resistance_coeff(alpha, s.params) - np.sin(np.radians(alpha))))
-        g = min(0.0, g) - 1e-12
-        s._bounds = (max(0.0, fb_min + g * s.weight_kn) if np.isfinite(fb_min) else 0.0,
-                     max(s.params.disadvantage_min, k_min if np.isfinite(k_min) else 0.0))
+        if s.bound_minima is not None:
+            fb_min, k_min = s.bound_minima
+        else:
+            open_ = ~s.blocked
+            fb_min = float(np.min(s.resistance_kn, where=open_, initial=np.inf))
+            k_min = float(np.min(s.disadvantage, where=open_, initial=np.inf))
+        s._bounds = bound_terms(fb_min, k_min, s.weight_kn, s.params)
     return s._bounds
+
+
+def bound_terms(fb_min_kn: float, k_min: float, weight_kn: float, params) -> Tuple[float, float]:
+    """(F_b lower bound, k lower bound) of :func:`_bound_terms` from the smallest F_b and k."""
+    alpha = np.linspace(-90.0, 0.0, 90001)
+    g = float(np.min(slope_resistance_coeff(alpha, params) - np.sin(np.radians(alpha))))
+    g = min(0.0, g) - 1e-12
+    return (max(0.0, fb_min_kn + g * weight_kn) if np.isfinite(fb_min_kn) else 0.0,
+            max(params.disadvantage_min, k_min if np.isfinite(k_min) else 0.0))
 
 
 def route_cost_lower_bound(surface: RouteSurface, distance_m, rise_m) -> np.ndarray:
@@ -113,7 +126,7 @@ def route_cost_lower_bound(surface: RouteSurface, distance_m, rise_m) -> np.ndar
     return k_lo * np.maximum(d / v_hi, e / surface.net_power_kw)
 
 
-def _window_exit_bound(s: RouteSurface, start, end, box) -> float:
+def _window_exit_bound(s: RouteSurface, start, end, box, rise: Optional[float] = None) -> float:
     """Lower bound of the cost of every start→end route that visits a cell outside ``box``
     = (r0, r1, c0, c1) (half open).  Such a route passes a cell o beyond one side of the
     box, and its straight line start→o crosses the line of cell centres just outside that
@@ -135,7 +148,8 @@ def _window_exit_bound(s: RouteSurface, start, end, box) -> float:
     if not mirrored:
         return np.inf
     d = min(np.hypot((sr - mr) * s.cellsize_y, (sc - mc) * s.cellsize_x) for mr, mc in mirrored)
-    rise = float(s.dem[er, ec] - s.dem[sr, sc])
+    if rise is None:
+        rise = float(s.dem[er, ec] - s.dem[sr, sc])
     return float(route_cost_lower_bound(s, d, rise))
 
 
@@ -169,25 +183,31 @@ def _window_of(surface: RouteSurface, start, end):
     return window
 
 
-def route_point_to_point(surface: RouteSurface, start, end, *, engine: str = "auto",
+def route_point_to_point(surface, start, end, *, engine: str = "auto",
                          cost_limit: float = np.inf, window_margin_m: Optional[float] = 500.0,
                          progress: Optional[ProgressCallback] = None) -> Route:
     """Cheapest route start→end: forward search that stops when ``end`` is settled.
 
     The search runs in windows (cut with :func:`sub_surface`, so no whole-grid array is
-    built): first the bounding box of start and end grown by max(``window_margin_m``,
-    ½ start–end distance) on every side.  A window's route is the optimum of the whole
-    grid when its cost C is ≤ the lower bound B of every route that leaves the window
-    (:func:`_window_exit_bound`).  Otherwise C is still an upper bound of the optimum, so
-    the next window is the smallest (margin grown in steps of 25 %) whose B ≥ C: its
-    route is then accepted.  Without any route in the window: if no cell within two cells
-    of an open side was reached, the start's reachable region is enclosed in the window and
-    there is no route at all; else the margin doubles (when ``cost_limit`` is finite: until
-    B > cost_limit).  A window of more than half the grid becomes the whole grid;
-    ``window_margin_m=None`` searches the whole grid at once.  Same result as without
-    windows (cost exact; the path may differ only between equal-cost routes).  Progress:
-    each window's search fills half of the range still left.
+    built; with a :class:`WindowedSurface` each window is read from the rasters then, so
+    nothing outside the windows is read): first the bounding box of start and end grown by
+    max(``window_margin_m``, ½ start–end distance) on every side.  A window's route is the
+    optimum of the whole grid when its cost C is ≤ the lower bound B of every route that
+    leaves the window (:func:`_window_exit_bound`).  Otherwise C is still an upper bound of
+    the optimum, so the next window is the smallest (margin grown in steps of 25 %) whose
+    B ≥ C: its route is then accepted.  Without any route in the window: if no cell within
+    two cells of an open side was reached, the start's reachable region is enclosed in the
+    window and there is no route at all; else the margin doubles (when ``cost_limit`` is
+    finite: until B > cost_limit).  A window of more than half the grid becomes the whole
+    grid; ``window_margin_m=None`` searches the whole grid at once.  Same result as without
+    windows (cost exact; the path may differ only between equal-cost routes), and the same
+    windows and route for a :class:`RouteSurface` and a :class:`WindowedSurface` of the same
+    rasters with the same ``bound_minima``.  The route's ``window`` is the box
+    (r0, r1, c0, c1) of the last search and ``window_surface`` its surface (the stretches of
+    :func:`model.route.route_segments` can be cut on it).  Progress: each window's search
+    fills half of the range still left.
     """
+    windowed = isinstance(surface, WindowedSurface)
     bad = point_errors(surface, [start], "start")[0] or point_errors(surface, [end], "end")[0]
     if bad:
         return _fail(0, 0, bad)
@@ -197,6 +217,7 @@ def route_point_to_point(surface: RouteSurface, start, end, *, engine: str = "au
     window = _window_of(surface, (sr, sc), (er, ec))
     prog = Progress.of(progress)
     done = 0.0
+    rise = None
     margin = np.inf if window_margin_m is None else max(float(window_margin_m), 0.5 * dist, 1.0)
     while True:
         box = window(margin)
@@ -205,7 +226,12 @@ def route_point_to_point(surface: RouteSurface, start, end, *, engine: str = "au
         whole = box == (0, nr, 0, nc)
         r0, c0 = box[0], box[2]
         with timing.phase("window cut"):
-            sub = surface if whole else sub_surface(surface, *box)
+            if windowed:
+                sub = surface.window(*box)
+            else:
+                sub = surface if whole else sub_surface(surface, *box)
+        if rise is None:
+            rise = float(sub.dem[er - r0, ec - c0] - sub.dem[sr - r0, sc - c0])
         step = 1.0 if whole else done + 0.5 * (1.0 - done)
         acc = accumulate(sub, [(sr - r0, sc - c0)], targets=[(er - r0, ec - c0)], cost_limit=cost_limit,
                          engine=engine, table=True, progress=prog.sub(done, step))
@@ -213,7 +239,7 @@ def route_point_to_point(surface: RouteSurface, start, end, *, engine: str = "au
         found = float(acc.cost[er - r0, ec - c0])
         if whole:
             break
-        exit_bound = _window_exit_bound(surface, (sr, sc), (er, ec), box)
+        exit_bound = _window_exit_bound(surface, (sr, sc), (er, ec), box, rise)
         if found <= exit_bound or exit_bound > cost_limit:
             break
         if not np.isfinite(found) and not _reaches_window_border(acc.cost, box, surface.shape):
@@ -225,16 +251,18 @@ def route_point_to_point(surface: RouteSurface, start, end, *, engine: str = "au
         while True:  # smallest window whose exit bound covers the upper bound (no search)
             margin *= 1.25
             box = window(margin)
-            if box == (0, nr, 0, nc) or _window_exit_bound(surface, (sr, sc), (er, ec), box) >= need:
+            if box == (0, nr, 0, nc) or _window_exit_bound(surface, (sr, sc), (er, ec), box, rise) >= need:
                 break
     prog(1.0)
-    path = trace_path(acc, er - r0, ec - c0)
-    if path is None:
+    local = trace_path(acc, er - r0, ec - c0)
+    if local is None:
         return _no_route(0, 0)
-    path = [(r + r0, c + c0) for r, c in path]
-    stats = route_statistics(surface, path)
+    path = [(r + r0, c + c0) for r, c in local]
+    stats = route_statistics(sub, local) if windowed else route_statistics(surface, path)
     stats["cost"] = found
-    return Route(0, 0, path, stats)
+    route = Route(0, 0, path, stats)
+    route.window, route.window_surface = box, sub
+    return route
 
 
 def _as_cells(points) -> List[Tuple[int, int]]:

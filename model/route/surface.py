@@ -18,7 +18,7 @@ import numpy as np
 
 from ..parameters import DEFAULTS, ModelParameters
 
-__all__ = ["OFFSETS", "DIRECTION_NAMES", "COST_KINDS", "RouteSurface", "direction_offsets",
+__all__ = ["OFFSETS", "DIRECTION_NAMES", "COST_KINDS", "RouteSurface", "WindowedSurface", "direction_offsets",
            "terrain_gradient", "prepare_surface"]
 
 OFFSETS = np.array(
@@ -195,6 +195,11 @@ class RouteSurface:
     params: ModelParameters = field(default=DEFAULTS, repr=False)
     load_state: str = "loaded"
     """"loaded" or "empty": the parameter set of the driving-speed model (model/route/moves.py)."""
+    bound_minima: Optional[Tuple[float, float]] = None
+    """(smallest F_b in kN, smallest coefficient of disadvantage) of the whole input rasters for the
+    cost lower bound of point-to-point windows (requests._bound_terms); None: taken over the open
+    cells of this surface.  Set by callers that read only windows (:class:`WindowedSurface`), and
+    by callers that want the same windows whether they read the rasters whole or by windows."""
 
     @property
     def shape(self) -> Tuple[int, int]:
@@ -327,7 +332,65 @@ def sub_surface(s: RouteSurface, r0: int, r1: int, c0: int, c1: int) -> RouteSur
         cellsize_y=s.cellsize_y, weight_kn=s.weight_kn, net_power_kw=s.net_power_kw, f_min_kn=s.f_min_kn,
         max_speed_m_s=s.max_speed_m_s, neighbours=s.neighbours, cost=s.cost,
         lateral_limit_deg=s.lateral_limit_deg, params=s.params, load_state=s.load_state,
+        bound_minima=s.bound_minima,
     )
     sub._res_nogo = cut(s._res_nogo)
     sub._dem_nodata = cut(s._dem_nodata)
     return sub
+
+
+class WindowedSurface:
+    """A route surface whose rasters are read window by window (the point-to-point search of
+    one start–end pair on a large grid: model.route.route_point_to_point).
+
+    ``read(r0, r1, c0, c1)`` returns (dem, resistance_kn, disadvantage or None) of rows r0:r1,
+    columns c0:c1 of the grid, with the conventions of :func:`prepare_surface`; ``shape`` is the
+    whole grid's; ``bound_minima`` = (smallest F_b, smallest coefficient of disadvantage, 1 when
+    there is none) of the whole rasters (the cost lower bound of the windows needs them);
+    ``prepare`` the other keyword arguments of :func:`prepare_surface`.  :meth:`window` reads the
+    window with one cell more on every side inside the grid, so its gradients (central
+    differences) and hence every move inside it are exactly those of the whole grid's surface.
+    The scalar attributes are those of a :class:`RouteSurface` (what the cost bound reads).
+    """
+
+    def __init__(self, shape, cellsize, read, bound_minima, **prepare):
+        self.shape = (int(shape[0]), int(shape[1]))
+        self.cellsize = (float(cellsize[0]), float(cellsize[1]))
+        self.read = read
+        self.prepare = prepare
+        probe = prepare_surface(np.zeros((1, 1)), np.zeros((1, 1)), self.cellsize, **prepare)
+        for name in ("cellsize_x", "cellsize_y", "weight_kn", "net_power_kw", "f_min_kn", "max_speed_m_s",
+                     "neighbours", "cost", "lateral_limit_deg", "params", "load_state"):
+            setattr(self, name, getattr(probe, name))
+        self.bound_minima = (float(bound_minima[0]), float(bound_minima[1]))
+        self._bounds = None
+        self._last = None  # (box, surface) of the last window read
+
+    def window(self, r0: int, r1: int, c0: int, c1: int) -> RouteSurface:
+        """The surface of rows r0:r1, columns c0:c1 (read now, or the last one read when it is the same)."""
+        box = (int(r0), int(r1), int(c0), int(c1))
+        if self._last is not None and self._last[0] == box:
+            return self._last[1]
+        nr, nc = self.shape
+        h0, h1, g0, g1 = max(0, box[0] - 1), min(nr, box[1] + 1), max(0, box[2] - 1), min(nc, box[3] + 1)
+        dem, fb, dis = self.read(h0, h1, g0, g1)
+        halo = prepare_surface(dem, fb, self.cellsize, disadvantage=dis, **self.prepare)
+        sub = sub_surface(halo, box[0] - h0, box[1] - h0, box[2] - g0, box[3] - g0)
+        sub.bound_minima = self.bound_minima
+        self._last = (box, sub)
+        return sub
+
+    def cell_problem(self, row: int, col: int) -> Optional[str]:
+        """As :meth:`RouteSurface.cell_problem` (reads the cell's window when the last one lacks it)."""
+        nr, nc = self.shape
+        if not (0 <= row < nr and 0 <= col < nc):
+            return "outside_grid"
+        if self._last is not None:
+            r0, r1, c0, c1 = self._last[0]
+            if r0 <= row < r1 and c0 <= col < c1:
+                return self._last[1].cell_problem(row - r0, col - c0)
+        return self.window(row, row + 1, col, col + 1).cell_problem(0, 0)
+
+    def cell_status(self, row: int, col: int) -> Optional[str]:
+        code = self.cell_problem(row, col)
+        return None if code is None else CELL_PROBLEMS[code]
