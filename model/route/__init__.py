@@ -86,6 +86,7 @@ from .surface import (
     WindowedSurface,
     direction_offsets,
     prepare_surface,
+    sub_surface,
     terrain_gradient,
 )
 
@@ -116,6 +117,7 @@ __all__ = [
     "direction_offsets",
     "terrain_gradient",
     "prepare_surface",
+    "sub_surface",
     "evaluate_moves",
     "move_cost_scalar",
     "move_cost_grid",

@@ -500,8 +500,11 @@ _KERNELS = {
 def _source_digest() -> str:
     """Hash of the sources compiled into the kernels (this file and moves.py)."""
     h = hashlib.sha1()
-    for path in (__file__, moves.__file__):
-        h.update(Path(path).read_bytes())
+    for path, loader in ((__file__, __loader__), (moves.__file__, moves.__loader__)):
+        try:
+            h.update(Path(path).read_bytes())
+        except OSError:  # imported from a zip (the code a Dask scheduler uploads to its workers)
+            h.update(loader.get_data(path))
     return h.hexdigest()[:12]
 
 
