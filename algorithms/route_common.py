@@ -31,6 +31,7 @@ from qgis.core import (
     QgsProcessingParameterRasterLayer,
 )
 
+from ..engine import stands_tiles as route_values
 from ..i18n_support import tr, tr_noop
 from ..model import route as mroute
 from ..model import timing
@@ -136,11 +137,21 @@ class RouteRasters(NamedTuple):
         return route_max_p_nogo(self, path)
 
 
-def read_aligned(alg, parameters, name, context, grid, workdir, resampling="nearest"):
-    """(values, nodata mask) of raster parameter ``name`` aligned to ``grid``; fails naming it."""
+def aligned_path(alg, parameters, name, context, grid, workdir, resampling="nearest") -> str:
+    """The path of raster parameter ``name`` on ``grid`` (itself when already on it, else aligned into
+    ``workdir``); fails naming it."""
     path = alg.raster_source(parameters, name, context)
     try:
-        return rio.read_full(rio.align_raster(path, grid, resampling, workdir=workdir))
+        return rio.align_raster(path, grid, resampling, workdir=workdir)
+    except rio.RasterIOError as exc:
+        alg.fail(tr("{0}: {1}").format(name, str(exc)))
+
+
+def read_aligned(alg, parameters, name, context, grid, workdir, resampling="nearest"):
+    """(values, nodata mask) of raster parameter ``name`` aligned to ``grid``; fails naming it."""
+    path = aligned_path(alg, parameters, name, context, grid, workdir, resampling)
+    try:
+        return rio.read_full(path)
     except rio.RasterIOError as exc:
         alg.fail(tr("{0}: {1}").format(name, str(exc)))
 
@@ -169,11 +180,11 @@ def _read_route_rasters(alg, parameters, context, workdir, grid_crs) -> RouteRas
         dem, dem_nd = rio.read_full(rio.align_raster(dem_path, grid, "bilinear", workdir=workdir))
     except rio.RasterIOError as exc:
         alg.fail(tr("DEM: {0}").format(str(exc)))
-    z = np.where(dem_nd, np.nan, dem.astype(float))
+    z = route_values.heights(dem, dem_nd)
     if not np.isfinite(z).any():
         alg.fail(tr("DEM: every cell is nodata; give a DEM with heights."))
     res, res_nd = read_aligned(alg, parameters, RESISTANCE, context, grid, workdir)
-    fb = np.where(res_nd, np.inf, res.astype(float))
+    fb = route_values.resistance(res, res_nd)
     fb_min = _refuse_negative(alg, RESISTANCE, fb, tr("a horizontal resistance F_b is ≥ 0 kN (use the cost "
                                                       "surface's OUTPUT_RESISTANCE)"))
     if not np.isfinite(fb).any():
@@ -183,7 +194,7 @@ def _read_route_rasters(alg, parameters, context, workdir, grid_crs) -> RouteRas
     dis, k_min = None, 1.0
     if alg.is_set(parameters, DISADVANTAGE):
         d, d_nd = read_aligned(alg, parameters, DISADVANTAGE, context, grid, workdir)
-        dis = np.where(d_nd, np.inf, d.astype(float))
+        dis = route_values.disadvantage(d, d_nd)
         k_min = _refuse_negative(alg, DISADVANTAGE, dis, tr("a coefficient of disadvantage is 0 … ∞"))
     return RouteRasters(grid, crs, z, fb, dis, p_nogo, (fb_min, k_min))
 
@@ -262,18 +273,17 @@ class RouteWindows:
         with timing.phase("read rasters"):
             box = (r0, c0, r1 - r0, c1 - c0)
             dem, dem_nd = rio.read_box(self.paths["dem"], *box)
-            z = np.where(dem_nd, np.nan, dem.astype(float))
+            z = route_values.heights(dem, dem_nd)
             res, res_nd = rio.read_box(self.paths["res"], *box)
-            fb = np.where(res_nd, np.inf, res.astype(float))
+            fb = route_values.resistance(res, res_nd)
             p = None
             if self.paths["p_nogo"] is not None:
                 pv, p_nd = rio.read_box(self.paths["p_nogo"], *box)
-                p = np.where(p_nd, np.nan, pv.astype(float))
-                fb = np.where(~(p <= self.max_p_nogo) & np.isfinite(fb), np.inf, fb)
+                fb, p = route_values.risk_masked(fb, pv, p_nd, self.max_p_nogo)
             dis = None
             if self.paths["dis"] is not None:
                 d, d_nd = rio.read_box(self.paths["dis"], *box)
-                dis = np.where(d_nd, np.inf, d.astype(float))
+                dis = route_values.disadvantage(d, d_nd)
         self.last, self.origin = {"z": z, "fb": fb, "dis": dis, "p_nogo": p}, (r0, c0)
         return z, fb, dis
 
@@ -283,13 +293,12 @@ def risk_mask(alg, parameters, context, grid, workdir, fb):
     if not alg.is_set(parameters, P_NOGO):
         return fb, None
     p, p_nd = read_aligned(alg, parameters, P_NOGO, context, grid, workdir)
-    p = np.where(p_nd, np.nan, p.astype(float))
+    limit = alg.parameterAsDouble(parameters, MAX_P_NOGO, context)
+    fb, p = route_values.risk_masked(fb, p, p_nd, limit)
     if np.any((p < 0) | (p > 1)):
         alg.fail(tr("{0}: a probability of no-go is 0 … 1; the raster has values from {1:g} to {2:g}.").format(
             P_NOGO, float(np.nanmin(p)), float(np.nanmax(p))))
-    limit = alg.parameterAsDouble(parameters, MAX_P_NOGO, context)
-    risky = ~(p <= limit) & np.isfinite(fb)  # NaN (nodata) is no-go too
-    return np.where(risky, np.inf, fb), p
+    return fb, p
 
 
 def route_max_p_nogo(rasters: RouteRasters, path) -> Optional[float]:
@@ -328,7 +337,6 @@ def route_surface(alg, machine, summary, rasters: RouteRasters, neighbours, cost
                   load_state=None):
     """:func:`model.route.prepare_surface` of the machine (``summary`` = machine_summary) on the
     rasters; ``load_state`` defaults to the machine's (:func:`load_state_of`)."""
-    grid = rasters.grid
     try:
         surface = mroute.prepare_surface(
             rasters.z, rasters.fb, (grid.cell_size_x, grid.cell_size_y), disadvantage=rasters.disadvantage,

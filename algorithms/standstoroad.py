@@ -26,10 +26,13 @@ writers and styles in :mod:`.standstoroad_outputs`.  This module holds the reque
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from typing import Optional
 
 import numpy as np
 
+from ..engine import blocks
+from ..engine import stands_tiles as tiles_engine
 from ..i18n_support import tr
 from ..model import route as mroute
 from ..model.forwarding import forwarding_summary, weighted_cell_centres
@@ -42,9 +45,12 @@ from .route_common import (
     DEM,
     DISADVANTAGE,
     LATERAL_LIMIT_DEG,
+    MAX_P_NOGO,
     MAX_P_NOGO_FIELD,
     NEIGHBOURS,
+    P_NOGO,
     RESISTANCE,
+    aligned_path,
     cell_of_point,
     move_options,
     read_aligned,
@@ -53,6 +59,7 @@ from .route_common import (
     route_search,
     route_surface,
     routes_style,
+    surface_options,
 )
 from .standstoroad_cycle import StandsCycle
 from .standstoroad_inputs import StandsInputs
@@ -60,6 +67,9 @@ from .standstoroad_outputs import StandsOutputs, landings_style, stands_style
 from .standstoroad_params import (  # noqa: F401  (the parameter and output names, also standstoroad.<NAME>)
     CENTRE,
     CENTRES,
+    DASK_SCHEDULER,
+    HALO_EXCEEDED_FIELD,
+    MAX_FORWARDING_M,
     MEAN_FORWARDING_DISTANCE_M,
     MEAN_TIME_S,
     OUTPUT_LANDINGS,
@@ -74,6 +84,7 @@ from .standstoroad_params import (  # noqa: F401  (the parameter and output name
     STANDS,
     STANDS_REACHABLE,
     STANDS_TOTAL,
+    TILE_SIZE_M,
     VOLUME_RASTER,
     WEIGHT_FIELD,
     WEIGHTED_MEAN_FORWARDING_DISTANCE_M,
@@ -96,12 +107,86 @@ class StandsRequest:
     lateral_limit_deg: float
     cycle: bool
     """True with RESISTANCE_EMPTY: the empty leg road → stand is routed too."""
+    tiling: Optional[tuple] = None
+    """(scheduler, tile size m, halo m) of a tiled run (TILE_SIZE_M or DASK_SCHEDULER), None: one search."""
+
+
+# ------------------------------------------------------------------------------ tiles
+
+
+class StandsTiles:
+    """Stands to road in tiles with a halo, in process or on a Dask cluster (:mod:`..engine.stands_tiles`)."""
+
+    def _route_tiles(self, run, req, rasters, results, start_of, road_raster) -> dict:
+        """Route the stands in tiles: {"routes": the loaded routes of the stands ``start_of``, "results": the tiles'
+        StandResult per stand position, "tiles", "stands"} (every stand with a cell on the grid when the
+        cycle is routed, else the stands of ``starts``)."""
+        p, ctx, grid, feedback = run.parameters, run.context, rasters.grid, run.feedback
+        scheduler, tile_m, halo_m = req.tiling
+        extent = max(grid.xsize * grid.cell_size_x, grid.ysize * grid.cell_size_y)
+        cell = max(grid.cell_size_x, grid.cell_size_y)
+        if halo_m > extent:
+            feedback.pushWarning(tr("{0} = {1:g} m is larger than the DEM ({2:g} m): every window is the whole grid.")
+                                 .format(MAX_FORWARDING_M, halo_m, extent))
+        elif halo_m < 3 * cell:
+            feedback.pushWarning(tr("{0} = {1:g} m is less than 3 cells ({2:g} m): most stands will be flagged.")
+                                 .format(MAX_FORWARDING_M, halo_m, 3 * cell))
+        start_set = set(start_of)
+        cellsize = (grid.cell_size_x, grid.cell_size_y)
+        which = [i for i, r in enumerate(results) if "cell" in r] if req.cycle else list(start_of)
+        empty_path = empty_options = None
+        if req.cycle:
+            self._empty_resistance(run, rasters)  # its checks; the tiles read their windows of it
+            empty_path = aligned_path(self, p, RESISTANCE_EMPTY, ctx, grid, run.workdir)
+            empty = replace(req.machine, load_mass_kg=0.0)
+            empty_options = dict(surface_options(empty, machine_summary(empty), req.neighbours, req.cost_kind,
+                                                 req.lateral_limit_deg, "empty"), cellsize=cellsize)
+        inputs = tiles_engine.TileInputs(
+            shape=(grid.ysize, grid.xsize), dem=aligned_path(self, p, DEM, ctx, grid, run.workdir, "bilinear"),
+            resistance=aligned_path(self, p, RESISTANCE, ctx, grid, run.workdir), roads=road_raster,
+            surface=dict(surface_options(req.machine, machine_summary(req.machine), req.neighbours, req.cost_kind,
+                                         req.lateral_limit_deg), cellsize=cellsize),
+            disadvantage=aligned_path(self, p, DISADVANTAGE, ctx, grid, run.workdir) if self.is_set(
+                p, DISADVANTAGE) else None,
+            p_nogo=aligned_path(self, p, P_NOGO, ctx, grid, run.workdir) if self.is_set(p, P_NOGO) else None,
+            max_p_nogo=self.parameterAsDouble(p, MAX_P_NOGO, ctx),
+            resistance_empty=empty_path, surface_empty=empty_options)
+        tiles = tiles_engine.plan_tiles([results[i]["cell"] for i in which], [i in start_set for i in which],
+                                        inputs.shape, cellsize, tile_m, halo_m)
+        feedback.pushInfo(tr("Routing {0} stands in {1} tiles of {2:g} m with a halo of {3:g} m ({4})…").format(
+            len(which), len(tiles), tile_m, halo_m, tr("in this process") if scheduler.kind == "inprocess"
+            else scheduler.address or f"local:{scheduler.workers}"))
+        try:
+            done = tiles_engine.run_tiles(tiles, inputs, scheduler, feedback, run.span)
+        except blocks.ClusterError as exc:
+            self.fail(tr("DASK_SCHEDULER: {0}").format(str(exc)))
+        by_stand = {which[res.stand]: res for res in done}
+        return {"routes": [by_stand[i].route for i in start_of], "results": by_stand, "tiles": len(tiles),
+                "stands": len(which)}
+
+    def _apply_tiles(self, rasters, results, tiled, req) -> None:
+        """The halo flags, their reasons and the empty legs of a tiled run into ``results``."""
+        halo_m = req.tiling[2]
+        for i, res in tiled["results"].items():
+            results[i][HALO_EXCEEDED_FIELD] = int(res.halo_exceeded)
+            if res.halo_exceeded and res.route is not None:
+                results[i]["reason"] = (tr("the best route may leave the halo of MAX_FORWARDING_M = {0:g} m around "
+                                           "its tile (this is the best route inside it); increase MAX_FORWARDING_M")
+                                        if "path" in results[i] else
+                                        tr("no route within the halo of MAX_FORWARDING_M = {0:g} m around its tile; "
+                                           "increase MAX_FORWARDING_M")).format(halo_m)
+        if req.cycle:
+            which = sorted(tiled["results"])
+            self._apply_empty_legs(rasters, results, which, [tiled["results"][i].empty for i in which])
+        for r in results:
+            r.setdefault(HALO_EXCEEDED_FIELD, 0)
 
 
 # ------------------------------------------------------------------------------ algorithm
 
 
-class StandsToRoadAlgorithm(StandsParameters, StandsInputs, StandsCycle, StandsOutputs, PipelineAlgorithm):
+class StandsToRoadAlgorithm(StandsParameters, StandsInputs, StandsCycle, StandsTiles, StandsOutputs,
+                             PipelineAlgorithm):
     ALG_ID = "standstoroad"
     GROUP_ID = "workflow"
     TAGS = "stands,forwarding,forwarding distance,landing,roadside,road,forest,haulage,route,least cost"
@@ -122,7 +207,7 @@ class StandsToRoadAlgorithm(StandsParameters, StandsInputs, StandsCycle, StandsO
         neighbours, cost_kind, lateral = move_options(self, p, ctx)
         machine = machine_for_resistance(self, p, ctx, run.feedback, self.raster_source(p, RESISTANCE, ctx))
         return StandsRequest(machine, self.parameterAsEnumString(p, CENTRE, ctx) or "point_on_surface",
-                             neighbours, cost_kind, lateral, self.is_set(p, RESISTANCE_EMPTY))
+                             neighbours, cost_kind, lateral, self.is_set(p, RESISTANCE_EMPTY), self.tiling(p, ctx))
 
     def execute(self, req: StandsRequest, run):
         p, ctx, feedback, workdir = run.parameters, run.context, run.feedback, run.workdir
@@ -134,7 +219,8 @@ class StandsToRoadAlgorithm(StandsParameters, StandsInputs, StandsCycle, StandsO
                                     req.cost_kind, req.lateral_limit_deg)
             components = rx.read_components(self, p, ctx, grid, workdir, rasters.fb, feedback)
         with run.step(tr("Roads on the grid"), 5, 10):
-            road_rows, road_fields, road_cells_idx = self._road_cells(p, ctx, grid, dem_crs, workdir, feedback)
+            road_rows, road_fields, road_cells_idx, road_raster = self._road_cells(p, ctx, grid, dem_crs, workdir,
+                                                                                      feedback)
             n_road_cells = int((road_cells_idx > 0).sum())
             end_r, end_c = np.nonzero((road_cells_idx > 0) & ~surface.blocked)
             feedback.pushInfo(tr("{0} road cells on the DEM grid, {1} of them passable (landing candidates).")
@@ -150,8 +236,11 @@ class StandsToRoadAlgorithm(StandsParameters, StandsInputs, StandsCycle, StandsO
                 for i in start_of:
                     results[i]["reason"] = msg
                 starts, start_of = [], []
-            routes = []
-            if starts:
+            routes, tiled = [], None
+            if req.tiling is not None and (starts or (req.cycle and any("cell" in r for r in results))):
+                tiled = self._route_tiles(run, req, rasters, results, start_of, road_raster)
+                routes = tiled["routes"]
+            elif starts:
                 feedback.pushInfo(tr("Accumulating the cost to the roads from {0} road cells ({1} neighbours, "
                                      "{2})…").format(end_r.size, req.neighbours, req.cost_kind))
                 with route_search(run) as progress:
@@ -163,12 +252,14 @@ class StandsToRoadAlgorithm(StandsParameters, StandsInputs, StandsCycle, StandsO
             for r in results:
                 if "path" in r:
                     r[MAX_P_NOGO_FIELD] = route_max_p_nogo(rasters, r["path"])
-        if req.cycle:
+        if tiled is not None:
+            self._apply_tiles(rasters, results, tiled, req)
+        elif req.cycle:
             with run.step(tr("Searching the empty legs from the landings to the stands"), 86, 90):
                 self._empty_legs(run, req, rasters, results, list(zip(end_r.tolist(), end_c.tolist())))
         with run.step(tr("Writing the stands, routes and landings"), 90, 100):
             out = self._write_outputs(run, stands, centres, results, landings, road_rows, road_fields,
-                                      road_cells_idx, grid.geotransform, dem_crs)
+                                      road_cells_idx, grid.geotransform, dem_crs, halo=req.tiling is not None)
             # route_id of a segment: the position of its (loaded) route in OUTPUT_ROUTES (1, 2, …), where
             # each stand's empty leg, if any, is written just before its loaded leg
             paths, position = [], 0
@@ -181,6 +272,15 @@ class StandsToRoadAlgorithm(StandsParameters, StandsInputs, StandsCycle, StandsO
             if seg_dest:
                 self.style_sink_on_completion(ctx, seg_dest, rx.segments_style)
                 out[rx.OUTPUT_SEGMENTS] = seg_dest
+        if tiled is not None:
+            flagged = sum(1 for r in results if r.get(HALO_EXCEEDED_FIELD))
+            feedback.pushInfo(tr("{0} tiles of {1:g} m with a halo of {2:g} m; {3} of {4} stands proved equal to one "
+                                 "search over the whole grid.").format(tiled["tiles"], req.tiling[1], req.tiling[2],
+                                                                       tiled["stands"] - flagged, tiled["stands"]))
+            if flagged:
+                feedback.pushWarning(tr("{0} stand(s) flagged halo_exceeded = 1: their best route may leave the halo "
+                                        "of MAX_FORWARDING_M = {1:g} m around their tile (their route is the best "
+                                        "inside it); increase MAX_FORWARDING_M.").format(flagged, req.tiling[2]))
         reach = [i for i, r in enumerate(results) if "path" in r]
         out.update(forwarding_summary(len(stands), [results[i]["length_m"] for i in reach],
                                       [results[i]["time_s"] for i in reach], [stands[i]["weight"] for i in reach]))

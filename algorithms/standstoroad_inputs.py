@@ -120,7 +120,7 @@ class StandsInputs:
         idx, _nd = rio.read_full(raster)
         if not np.any(idx > 0):
             self.fail(tr("ROADS: no road lies within the DEM (check the layers' extents and CRS)."))
-        return rows, source.fields(), idx.astype(np.int64)
+        return rows, source.fields(), idx.astype(np.int64), raster
 
     # ------------------------------------------------------------------------ stands
     def _stands(self, parameters, context, dem_crs, feedback) -> List[dict]:

@@ -28,6 +28,7 @@ from .route_common import (
     routes_style,
 )
 from .standstoroad_params import (
+    HALO_EXCEEDED_FIELD,
     OUTPUT_LANDINGS,
     OUTPUT_ROUTES,
     OUTPUT_STANDS,
@@ -50,10 +51,12 @@ class StandsOutputs:
             return fld
         return QgsField(name, ft.LONG)
 
-    def _write_outputs(self, run, stands, centres, results, landings, road_rows, road_fields, road_idx, gt, crs):
-        """Routes (one line per leg), stands (their attributes and the forwarding figures) and landings."""
+    def _write_outputs(self, run, stands, centres, results, landings, road_rows, road_fields, road_idx, gt, crs,
+                       halo=False):
+        """Routes (one line per leg), stands (their attributes and the forwarding figures, with ``halo`` the
+        halo_exceeded flag of a tiled run) and landings."""
         rf, (sink_r, id_r) = self._route_sink(run, crs)
-        sf, (sink_s, id_s) = self._stand_sink(run, crs)
+        sf, (sink_s, id_s) = self._stand_sink(run, crs, halo)
         lf, keep, (sink_l, id_l) = self._landing_sink(run, road_fields, crs)
         for i, (st, r) in enumerate(zip(stands, results)):
             f = QgsFeature(sf)
@@ -61,7 +64,7 @@ class StandsOutputs:
                 g = QgsGeometry(st["geom"])
                 g.convertToMultiType()
                 f.setGeometry(g)
-            f.setAttributes(stand_values(st, r, centres[i]))
+            f.setAttributes(stand_values(st, r, centres[i]) + ([r.get(HALO_EXCEEDED_FIELD, 0)] if halo else []))
             sink_s.addFeature(f, QgsFeatureSink.FastInsert)
             write_legs(sink_r, rf, st, r, gt)
         write_landings(sink_l, lf, keep, landings, road_rows, road_idx, gt)
@@ -82,11 +85,12 @@ class StandsOutputs:
         rf.append(QgsField("leg", ft.STRING))
         return rf, run.sink(OUTPUT_ROUTES, rf, QgsWkbTypes.LineString, crs)
 
-    def _stand_sink(self, run, crs):
-        """The fields of OUTPUT_STANDS (the stand's own and STAND_RESULT_FIELDS) and its (sink, id)."""
+    def _stand_sink(self, run, crs, halo=False):
+        """The fields of OUTPUT_STANDS (the stand's own, STAND_RESULT_FIELDS and, with ``halo``,
+        halo_exceeded) and its (sink, id)."""
         src_fields = self.parameterAsSource(run.parameters, STANDS, run.context).fields()
         extra = QgsFields()
-        for name, typ in STAND_RESULT_FIELDS:
+        for name, typ in STAND_RESULT_FIELDS + (((HALO_EXCEEDED_FIELD, ft.INT),) if halo else ()):
             extra.append(QgsField(name, typ))
         sf = QgsProcessingUtils.combineFields(src_fields, extra)
         return sf, run.sink(OUTPUT_STANDS, sf, QgsWkbTypes.MultiPolygon, crs)

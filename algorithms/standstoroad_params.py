@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+import math
+
 from qgis.core import (
     QgsExpression,
     QgsProcessing,
@@ -12,6 +14,7 @@ from qgis.core import (
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterField,
+    QgsProcessingParameterNumber,
     QgsProcessingParameterRasterLayer,
 )
 
@@ -20,6 +23,12 @@ from . import field_types as ft
 from . import route_explain as rx
 from .machine_params import machine_help, machine_problems, resistance_machine_help
 from .route_common import DISADVANTAGE, add_grid_parameters, add_move_parameters, add_risk_parameters, risk_help
+from .scheduler_params import (  # noqa: F401  (DASK_SCHEDULER: also standstoroad.DASK_SCHEDULER)
+    DASK_SCHEDULER,
+    add_scheduler_parameter,
+    scheduler_from_parameters,
+    scheduler_problems,
+)
 
 STANDS = "STANDS"
 STAND_ID_FIELD = "STAND_ID_FIELD"
@@ -30,6 +39,13 @@ REASON = "REASON"
 RESISTANCE_EMPTY = "RESISTANCE_EMPTY"
 VOLUME_RASTER = "VOLUME_RASTER"
 CENTRE = "CENTRE"
+MAX_FORWARDING_M = "MAX_FORWARDING_M"
+TILE_SIZE_M = "TILE_SIZE_M"
+HALO_EXCEEDED_FIELD = "halo_exceeded"
+"""OUTPUT_STANDS field of a tiled run: 1 where the stand's best route might leave its window (flagged)."""
+DEFAULT_MAX_FORWARDING_M = 2000.0
+AUTO_TILE_HALOS = 4.0
+"""TILE_SIZE_M = 0 (automatic): tiles of this many MAX_FORWARDING_M (a window is then 1.5² = 2.25 tiles)."""
 OUTPUT_ROUTES = "OUTPUT_ROUTES"
 OUTPUT_STANDS = "OUTPUT_STANDS"
 OUTPUT_LANDINGS = "OUTPUT_LANDINGS"
@@ -95,6 +111,18 @@ def stands_help() -> str:
         "empty + loaded [s], empty_energy_kj and loaded_energy_kj [kJ]; OUTPUT_ROUTES has one line per "
         "leg, its <code>leg</code> field says empty or loaded. A stand that is reachable empty but not "
         "loaded is reported so (reachable = no, its empty leg from the nearest road cell).</p>"
+        "<p><b>Region scale: tiles and a Dask cluster</b> (advanced): with TILE_SIZE_M &gt; 0 or a "
+        "DASK_SCHEDULER the stands are routed in tiles of TILE_SIZE_M [m] (0: automatic, 4 × "
+        "MAX_FORWARDING_M), grouped by the tile of their haulage centre's cell; each tile is routed in a window "
+        "of the tile and a halo of MAX_FORWARDING_M [m] (default 2000 m) around it, from the road cells in the "
+        "window, and the tiles run in this process or on the Dask cluster of DASK_SCHEDULER (empty: in "
+        "process; local:N: N local worker processes; tcp://HOST:PORT: an existing scheduler; see "
+        "docs/cluster.md). A stand's result is then the single-machine run's whenever its best route stays "
+        "in the window, which is proved per stand: no route that leaves the window can be cheaper. A stand "
+        "for which that cannot be proved keeps the best route inside its window but is <b>flagged</b>: "
+        "OUTPUT_STANDS has the field <code>halo_exceeded</code> (1 = the best route may leave the halo: "
+        "increase MAX_FORWARDING_M; 0 = exact), and the log counts them. Without TILE_SIZE_M and "
+        "DASK_SCHEDULER one search covers the whole grid, as before, and there is no such field.</p>"
     ) + risk_help() + rx.segments_help() + tr("<p>In Stands to road a segment's route_id is the position of its "
                                               "route in OUTPUT_ROUTES (1, 2, …).</p>") + tr(
         "<p>With RESISTANCE_EMPTY the segments are those of the loaded legs.</p>") + resistance_machine_help() \
@@ -142,6 +170,15 @@ class StandsParameters:
         self.addParameter(QgsProcessingParameterFeatureSink(
             OUTPUT_LANDINGS, tr("Landings"), QgsProcessing.TypeVectorPoint))
         rx.add_segment_parameters(self)
+        self.add_parameter(QgsProcessingParameterNumber(
+            MAX_FORWARDING_M, tr("Halo of a tile: the longest forwarding route a tile proves [m] (with TILE_SIZE_M or "
+                                 "DASK_SCHEDULER)"), QgsProcessingParameterNumber.Double,
+            defaultValue=DEFAULT_MAX_FORWARDING_M, minValue=0.0), True)
+        self.add_parameter(QgsProcessingParameterNumber(
+            TILE_SIZE_M, tr("Tile size [m] (0: one search over the whole grid; automatic 4 × MAX_FORWARDING_M with "
+                            "DASK_SCHEDULER)"), QgsProcessingParameterNumber.Double, defaultValue=0.0, minValue=0.0),
+            True)
+        add_scheduler_parameter(self)
         self.addOutput(QgsProcessingOutputNumber(STANDS_TOTAL, tr("Number of stands")))
         self.addOutput(QgsProcessingOutputNumber(STANDS_REACHABLE, tr("Number of stands with a route")))
         self.addOutput(QgsProcessingOutputNumber(MEAN_FORWARDING_DISTANCE_M,
@@ -159,4 +196,21 @@ class StandsParameters:
                 expr = QgsExpression(text)
                 if expr.hasParserError():
                     problems.append(tr("ROAD_FILTER: {0}").format(expr.parserErrorString()))
+        problems += scheduler_problems(self, parameters, context)
+        for name, low in ((MAX_FORWARDING_M, "> 0"), (TILE_SIZE_M, "≥ 0")):
+            if self.is_set(parameters, name):
+                value = self.parameterAsDouble(parameters, name, context)
+                if not math.isfinite(value) or (value <= 0 if name == MAX_FORWARDING_M else value < 0):
+                    problems.append(tr("{0}: {1:g} m is not a length {2} m; give a finite length {2} m.")
+                                    .format(name, value, low))
         return problems
+
+    def tiling(self, parameters, context):
+        """(scheduler, tile size m, halo m) of a tiled run, or None for one search over the whole grid."""
+        scheduler = scheduler_from_parameters(self, parameters, context)
+        tile = self.parameterAsDouble(parameters, TILE_SIZE_M, context) if self.is_set(parameters, TILE_SIZE_M) else 0.0
+        halo = self.parameterAsDouble(parameters, MAX_FORWARDING_M, context) if self.is_set(
+            parameters, MAX_FORWARDING_M) else DEFAULT_MAX_FORWARDING_M
+        if scheduler.kind == "inprocess" and tile <= 0:
+            return None
+        return scheduler, (tile if tile > 0 else AUTO_TILE_HALOS * halo), halo

@@ -342,6 +342,17 @@ STANDSTOROAD = [
     ("5 kPa tyres", {"INFLATION_PRESSURE_KPA": 5}, REFUSE, ["INFLATION_PRESSURE_KPA", "tyre deflection"]),
     ("unknown haulage centre", {"CENTRE": "middle"}, REFUSE, ["CENTRE: 'middle' is not one of the choices"]),
     ("text weight field", {"WEIGHT_FIELD": "label"}, REFUSE, ["WEIGHT_FIELD: the field 'label'", "not numeric"]),
+    ("zero halo", {"MAX_FORWARDING_M": 0, "TILE_SIZE_M": 100}, REFUSE, ["MAX_FORWARDING_M: 0 m is not a length > 0 m"]),
+    ("negative halo", {"MAX_FORWARDING_M": -50}, REFUSE, ["MAX_FORWARDING_M"]),
+    ("negative tile size", {"TILE_SIZE_M": -100}, REFUSE, ["TILE_SIZE_M"]),
+    ("text tile size", {"TILE_SIZE_M": "big"}, REFUSE, ["TILE_SIZE_M"]),
+    ("misspelt scheduler", {"DASK_SCHEDULER": "locl:2"}, REFUSE, ["DASK_SCHEDULER: 'locl:2' is not a Dask scheduler"]),
+    ("unreachable scheduler", {"DASK_SCHEDULER": "tcp://127.0.0.1:9"}, REFUSE,
+     ["DASK_SCHEDULER: cannot reach the Dask scheduler at tcp://127.0.0.1:9"]),
+    ("halo larger than the DEM", {"MAX_FORWARDING_M": 1e6, "TILE_SIZE_M": 100}, WARN,
+     ["MAX_FORWARDING_M = 1e+06 m is larger than the DEM"]),
+    ("halo under 3 cells", {"MAX_FORWARDING_M": 1, "TILE_SIZE_M": 100}, WARN,
+     ["MAX_FORWARDING_M = 1 m is less than 3 cells"]),
 ]
 
 
