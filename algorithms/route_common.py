@@ -337,6 +337,7 @@ def route_surface(alg, machine, summary, rasters: RouteRasters, neighbours, cost
                   load_state=None):
     """:func:`model.route.prepare_surface` of the machine (``summary`` = machine_summary) on the
     rasters; ``load_state`` defaults to the machine's (:func:`load_state_of`)."""
+    grid = rasters.grid
     try:
         surface = mroute.prepare_surface(
             rasters.z, rasters.fb, (grid.cell_size_x, grid.cell_size_y), disadvantage=rasters.disadvantage,
