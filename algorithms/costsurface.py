@@ -15,7 +15,6 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from typing import Dict, Optional
 
-import numpy as np
 
 from ..engine import blocks
 from ..engine.costsurface_blocks import (  # noqa: F401  (cell_inputs, _update_range: shared with the risk map)
@@ -191,14 +190,15 @@ class CostSurfaceAlgorithm(CostSurfaceParameters, CostSurfaceInputs, PipelineAlg
         parameter_of = {"soil": self._soil_parameter(run.parameters), **{c[0]: c[2] for c in CONDITIONS}}
         for text in coverage_warnings(stats, parameter_of):
             run.feedback.pushWarning(text)
-        counts = stats["codes"]
-        total = int(counts.sum())
-        for code in np.nonzero(counts)[0]:
+        counts = stats["codes"]  # reason code → cells, only the codes present
+        total = sum(counts.values())
+        present = sorted(c for c, n in counts.items() if n)
+        for code in present:
             run.feedback.pushInfo(tr("Reason {0} ({1}): {2} cells ({3:.1f} %)").format(
-                int(code), reasons.describe(int(code)), int(counts[code]), 100.0 * counts[code] / max(total, 1)))
+                code, reasons.describe(code), counts[code], 100.0 * counts[code] / max(total, 1)))
         summary = machine_summary(req.machine)
         run.feedback.pushInfo(tr("F_min (paved road, 0.015·W) = {0:.2f} kN").format(summary["F_MIN_KN"]))
-        run.figures["reasons_present"] = [int(c) for c in np.nonzero(counts)[0]]
+        run.figures["reasons_present"] = present
 
 
 # ----------------------------------------------------------------------------- blocks

@@ -29,7 +29,9 @@ import os
 import queue
 import re
 import shutil
+import threading
 import uuid
+from collections import OrderedDict
 from collections.abc import Callable, Mapping
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, replace
@@ -109,13 +111,17 @@ def merge_stats(total: dict, part: Mapping) -> dict:
     return total
 
 
-def compute_block(job: BlockJob, inputs: Mapping[str, str], win: rio.Window, tiles=None):
+def compute_block(job: BlockJob, inputs: Mapping[str, str], win: rio.Window, tiles=None, on_worker: bool = False):
     """One block where it runs (a thread or a Dask worker): ``(outputs, stats)`` of ``job`` on ``win``.
 
     ``tiles``: ``(grid, name → OutputSpec of a tile folder)`` of the ``.vrt`` outputs: this block's
-    tile of each is written here (:func:`write_tile`) and left out of the returned outputs."""
+    tile of each is written here (:func:`write_tile`) and left out of the returned outputs.
+    The inputs are read through datasets kept open by this thread (:func:`read_block_cached`).
+    ``on_worker``: this is a Dask worker process (:func:`worker_setup` runs once in it)."""
+    if on_worker:
+        worker_setup()
     with rio._gdal_exceptions():
-        arrays, masks = rio.read_block(inputs, win)
+        arrays, masks = read_block_cached(inputs, win)
     stats = job.new_stats()
     out = {name: np.asarray(a) for name, a in job.make_function(stats)(arrays, masks, win).items()}
     if tiles:
@@ -123,6 +129,100 @@ def compute_block(job: BlockJob, inputs: Mapping[str, str], win: rio.Window, til
         for name, spec in specs.items():
             write_tile(grid, spec, win, out.pop(name))
     return out, stats
+
+
+_LOCAL_DATASETS = threading.local()
+_CACHED_DATASETS = 16
+"""Input datasets kept open per thread (least recently used closed first)."""
+
+
+def _cached_dataset(path: str):
+    """The dataset of ``path`` opened by this thread before (same file: size and modification time), else
+    opened now.  GDAL datasets are not shared between threads, so each thread has its own."""
+    cache = getattr(_LOCAL_DATASETS, "cache", None)
+    if cache is None:
+        cache = _LOCAL_DATASETS.cache = OrderedDict()
+    try:
+        st = os.stat(path)
+        key = (path, st.st_size, st.st_mtime_ns, st.st_ino)
+    except OSError:  # not a local file (/vsi…): GDAL tells
+        key = (path, None, None, None)
+    ds = cache.get(key)
+    if ds is None:
+        ds = rio._open(path)
+        cache[key] = ds
+        while len(cache) > _CACHED_DATASETS:
+            cache.popitem(last=False)
+    else:
+        cache.move_to_end(key)
+    return ds
+
+
+def drop_cached_datasets() -> None:
+    """Close the datasets this thread keeps open (:func:`read_block_cached`)."""
+    cache = getattr(_LOCAL_DATASETS, "cache", None)
+    if cache:
+        cache.clear()
+
+
+def read_block_cached(inputs: Mapping[str, str], win: rio.Window):
+    """:func:`.raster_io.read_block` through the datasets this thread keeps open: a VRT mosaic of many
+    tiles is opened once per thread, not once per block.  The GDAL block cache of each dataset is
+    flushed after the read, so memory stays that of one block."""
+    arrays, masks = {}, {}
+    for name, path in inputs.items():
+        ds = _cached_dataset(str(path))
+        try:
+            arrays[name], masks[name] = rio.read_window(ds, win.read_off, win.read_rows)
+        finally:
+            ds.FlushCache()
+    return arrays, masks
+
+
+_SET_UP = []
+
+WORKER_MMAP_THRESHOLD = 32 << 20
+"""glibc's ``M_MMAP_THRESHOLD`` on the workers (bytes): its dynamic maximum, what a Python process
+without ``MALLOC_TRIM_THRESHOLD_`` reaches by itself."""
+WORKER_TRIM_THRESHOLD = 64 << 20
+"""glibc's ``M_TRIM_THRESHOLD`` on the workers (bytes): freed memory kept for reuse at most."""
+
+
+def worker_setup() -> None:
+    """Once per Dask worker process: one thread per block everywhere, and glibc's malloc as in a plain process.
+
+    A Dask nanny starts its workers with ``MALLOC_TRIM_THRESHOLD_=65536``, which also freezes glibc's
+    mmap threshold at 128 KB: every block temporary of the model (64 Ki cells of float64 = 512 KB)
+    was then mapped and unmapped, with its pages zeroed, once per operation — twice the CPU per cell
+    of the in-process run.  The thresholds are set back to the values a plain process reaches
+    (:data:`WORKER_MMAP_THRESHOLD`, :data:`WORKER_TRIM_THRESHOLD`).  GDAL and the numeric libraries
+    get one thread each (a worker is one of many processes on its node)."""
+    if _SET_UP:
+        return
+    _SET_UP.append(True)
+    set_chunk_threads(1)
+    gdal.SetConfigOption("GDAL_NUM_THREADS", "1")
+    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(var, "1")
+    with contextlib.suppress(OSError, AttributeError):
+        import ctypes
+
+        libc = ctypes.CDLL("libc.so.6")
+        libc.mallopt(-3, WORKER_MMAP_THRESHOLD)  # M_MMAP_THRESHOLD
+        libc.mallopt(-1, WORKER_TRIM_THRESHOLD)  # M_TRIM_THRESHOLD
+
+
+_CHUNK_THREADS = [0]
+
+
+def set_chunk_threads(n: int) -> None:
+    """Threads a block function may use for the chunks of one block (0: every core; 1 on a Dask worker)."""
+    _CHUNK_THREADS[0] = max(0, int(n))
+
+
+def chunk_threads() -> int:
+    """Threads a block function may use for its chunks (:func:`set_chunk_threads`; default every core, ≤ 2)."""
+    return _CHUNK_THREADS[0] or max(1, min(2, _cores()))
 
 
 def tile_path(folder: str, win: rio.Window) -> str:
@@ -181,7 +281,7 @@ def run_block_job(job: BlockJob, inputs: Mapping[str, str], outputs, grid: rio.G
     with _dask_client(spec) as client:
         n = max(1, sum(w.get("nthreads", 1) for w in client.scheduler_info().get("workers", {}).values()))
         inputs = dict(inputs)
-        submit = lambda win, tiles: client.submit(compute_block, job, inputs, win, tiles, pure=False)  # noqa: E731
+        submit = lambda win, tiles: client.submit(compute_block, job, inputs, win, tiles, True, pure=False)  # noqa: E731
         written = _run(submit, n, inputs, outputs, grid, block_rows, halo, feedback, progress_range, stats,
                        cancel=client.cancel)
     return written, stats

@@ -46,8 +46,9 @@ class UnknownSoilCodes(Exception):
 
 
 def new_stats() -> dict:
-    """The statistics of one block job before its first block (reason-code counts)."""
-    return {"codes": np.zeros(1 << 16, dtype=np.int64)}
+    """The statistics of one block job before its first block: ``codes`` (reason code → cells; only the
+    codes present, so a block's statistics stay a few hundred bytes whatever the number of codes)."""
+    return {"codes": {}}
 
 
 def block_job(machine, soils, constants, high_density, chains, ice, wanted, ranges=None) -> BlockJob:
@@ -119,7 +120,9 @@ def make_block_function(machine, soils, constants, high_density, chains, ice, wa
         if extra_reason is not None:
             reason |= extra_reason
         counts = np.bincount(reason.ravel())
-        stats["codes"][:counts.size] += counts
+        codes_seen = stats["codes"]
+        for code in np.flatnonzero(counts).tolist():
+            codes_seen[code] = codes_seen.get(code, 0) + int(counts[code])
         go = reason == 0
         values = {
             OUTPUT_RESISTANCE: np.where(go & np.isfinite(r.resistance_kn), r.resistance_kn, np.nan),

@@ -17,7 +17,7 @@ import numpy as np
 from ..model.conditions import CONSTANT_CONDITIONS
 from ..model.ensemble import member_soils, risk_of_cells, summarise
 from ..model.terrain import CellConditions
-from .blocks import BlockJob
+from .blocks import BlockJob, chunk_threads
 from .costsurface_blocks import UnknownSoilCodes, _update_range, cell_inputs
 
 OUTPUT_P_NOGO = "OUTPUT_P_NOGO"
@@ -66,7 +66,9 @@ def make_risk_block_function(machine, soils, high_density, chains, ice, spread, 
             return _chunk({k: v[:, sl] for k, v in flat_in.items()}, {k: v[:, sl] for k, v in flat_mask.items()},
                           {k: v[sl] for k, v in out.items()}, win.row_off * win.xsize + c0)
 
-        for part in _pool().map(chunk, range(0, n_cells, step)):  # disjoint cells: any order, same values
+        starts = range(0, n_cells, step)
+        parts = map(chunk, starts) if chunk_threads() == 1 else _pool().map(chunk, starts)
+        for part in parts:  # disjoint cells: any order, same values
             _merge(stats, part)
         return {k: v.reshape(shape) for k, v in out.items()}
 
@@ -111,7 +113,8 @@ def make_risk_block_function(machine, soils, high_density, chains, ice, spread, 
 
 
 WORKERS = max(1, min(2, os.cpu_count() or 1))
-"""Threads that evaluate the chunks of a block (numpy releases the GIL in its loops)."""
+"""Threads that evaluate the chunks of a block in-process (numpy releases the GIL in its loops); a Dask
+worker evaluates them in its one task thread (:func:`.blocks.chunk_threads` is 1 there)."""
 _POOL = []
 
 

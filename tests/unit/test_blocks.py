@@ -86,13 +86,20 @@ def same(a, b):
     assert set(cells_a) == set(cells_b)
     for name in cells_a:
         assert cells_a[name].tobytes() == cells_b[name].tobytes(), name
-    assert np.array_equal(stats_a["codes"], stats_b["codes"])
-    assert {k: v for k, v in stats_a.items() if k != "codes"} == {k: v for k, v in stats_b.items() if k != "codes"}
+    assert stats_a == stats_b
 
 
 @pytest.fixture(scope="module")
 def serial(inputs, tmp_path_factory):
     return run(inputs, tmp_path_factory.mktemp("serial"), threads=1)
+
+
+def test_reason_counts_are_the_codes_present(serial):
+    """A block returns the reason codes present with their cells (a few entries, not 65536)."""
+    cells, stats = serial
+    codes, counts = np.unique(cells[OUTPUT_REASON], return_counts=True)
+    assert stats["codes"] == dict(zip(codes.tolist(), counts.tolist()))
+    assert 2 <= len(stats["codes"]) < 64
 
 
 def test_thread_pool_equals_serial(inputs, serial, tmp_path):
