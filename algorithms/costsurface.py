@@ -15,7 +15,6 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from typing import Dict, Optional
 
-
 from ..engine import blocks
 from ..engine.costsurface_blocks import (  # noqa: F401  (cell_inputs, _update_range: shared with the risk map)
     CHAINS_NODATA,
