@@ -27,6 +27,7 @@ from __future__ import annotations
 import contextlib
 import gc
 import os
+import shutil
 import tempfile
 import time
 import traceback
@@ -280,6 +281,10 @@ class Run:
             for p in [path] + [path + s for s in _SIDECARS]:
                 with contextlib.suppress(OSError):
                     os.remove(p)
+            if path.lower().endswith(".vrt"):  # a block output's VRT: its tile folder goes with it
+                from ..engine.blocks import tiles_folder
+
+                shutil.rmtree(tiles_folder(path), ignore_errors=True)
         for folder in reversed(self._folders):
             with contextlib.suppress(OSError):
                 os.rmdir(folder)  # only when empty

@@ -314,7 +314,7 @@ def _run(submit, n, inputs, outputs, grid, block_rows, halo, feedback, progress_
     specs = {name: s for name, s in outputs.items() if not _is_vrt(s.path)}
     vrts = {name: s for name, s in outputs.items() if _is_vrt(s.path)}
     p0, p1 = progress_range
-    temps, out_ds, in_ds, folders = {}, {}, {}, {}
+    temps, out_ds, in_ds, folders, final = {}, {}, {}, {}, {}
     ok = False
     done: queue.Queue = queue.Queue()
     pending = {}
@@ -347,7 +347,9 @@ def _run(submit, n, inputs, outputs, grid, block_rows, halo, feedback, progress_
                     feedback.setProgress(p0 + (p1 - p0) * rows_done / max(1, grid.ysize))
             for name in list(out_ds):
                 out_ds[name] = None  # close: writes the last tiles and the TIFF directory
-            final = {name: _build_vrt(spec, folders.pop(name), windows) for name, spec in vrts.items()}
+            for name, spec in vrts.items():
+                final[name] = _build_vrt(spec, folders[name], windows)
+                del folders[name]
             ok = True
         finally:
             if pending:
@@ -360,10 +362,19 @@ def _run(submit, n, inputs, outputs, grid, block_rows, halo, feedback, progress_
                         os.remove(tmp)
                 for folder in folders.values():
                     shutil.rmtree(folder, ignore_errors=True)
+                for path in final.values():  # the VRTs built before one failed: none of the run's outputs stays
+                    remove_vrt_output(path)
     for name, spec in specs.items():
         os.replace(temps[name], spec.path)
         final[name] = spec.path
     return final
+
+
+def remove_vrt_output(path: str) -> None:
+    """Remove a ``.vrt`` output and its tile folder (a failed run leaves neither)."""
+    with contextlib.suppress(OSError):
+        os.remove(path)
+    shutil.rmtree(tiles_folder(path), ignore_errors=True)
 
 
 def tiles_folder(vrt_path: str) -> str:

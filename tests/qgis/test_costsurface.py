@@ -488,6 +488,24 @@ def test_dask_scheduler_outputs_identical(run_alg, data):
     assert "99" in error_of(run_alg, "costsurface", params(data, SOIL=path, BLOCK_ROWS=1, DASK_SCHEDULER="local:1"))
 
 
+@pytest.mark.parametrize("scheduler", ["", "local:1"])
+def test_vrt_outputs_removed_when_the_run_fails_after_the_blocks(run_alg, data, monkeypatch, scheduler):
+    """Every block written and the VRTs built, then the run fails (here: its report): no VRT, no tile
+    folder, no hidden file of the run is left in the output folder."""
+    from terrain_mobility.algorithms.costsurface import CostSurfaceAlgorithm
+
+    def broken(self, req, run, stats):
+        raise ValueError("the report failed")
+
+    monkeypatch.setattr(CostSurfaceAlgorithm, "_report", broken)
+    t = data["tmp"] / f"fails_after_blocks{len(scheduler)}"
+    t.mkdir()
+    p = params(data, BLOCK_ROWS=8, DASK_SCHEDULER=scheduler,
+               **{n: str(t / f"{n}.vrt") for n in ("OUTPUT_RESISTANCE", "OUTPUT_FRICTION", "OUTPUT_REASON")})
+    assert "the report failed" in error_of(run_alg, "costsurface", p)
+    assert os.listdir(t) == []
+
+
 @pytest.mark.parametrize("scheduler, words", [
     ("local:0", "is not a Dask scheduler"),
     ("tcp//localhost", "is not a Dask scheduler"),

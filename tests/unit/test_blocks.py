@@ -227,3 +227,22 @@ def test_vrt_output_canceled_leaves_nothing(inputs, tmp_path):
         blocks.run_block_job(job(), inputs, vrt_outputs(tmp_path), grid, "", block_rows=64, threads=2,
                              feedback=Cancel())
     assert os.listdir(tmp_path) == []
+
+
+def test_vrt_output_failing_after_the_blocks_leaves_nothing(inputs, tmp_path, monkeypatch):
+    """The second VRT fails to build after every block was written: the first VRT, its tiles and every
+    hidden folder are removed too."""
+    built = []
+    build = blocks._build_vrt
+
+    def fail_second(spec, folder, windows):
+        if built:
+            raise RuntimeError("disk full")
+        built.append(build(spec, folder, windows))
+        return built[-1]
+
+    monkeypatch.setattr(blocks, "_build_vrt", fail_second)
+    grid = rio.grid_from_raster(inputs["dem"])
+    with pytest.raises(RuntimeError, match="disk full"):
+        blocks.run_block_job(job(), inputs, vrt_outputs(tmp_path), grid, "", block_rows=64, threads=2)
+    assert built and os.listdir(tmp_path) == []
