@@ -18,6 +18,7 @@ from qgis.core import (
 
 from ..engine.costsurface_blocks import (
     CHAINS_NODATA,
+    COMPONENT_BANDS,
     FLOAT_NODATA,
     OUTPUT_CHAINS,
     OUTPUT_COMPONENTS,
@@ -31,7 +32,6 @@ from ..engine.costsurface_blocks import (
 )
 from ..i18n_support import tr, tr_noop
 from ..model.conditions import CONSTANT_CONDITIONS, RASTER_CONDITIONS, condition
-from ..model.effects import COMPONENTS
 from . import raster_io as rio
 from . import styling
 from .help_text import reason_legend
@@ -82,7 +82,7 @@ DIAGNOSTICS = {
     OUTPUT_DISADVANTAGE: (tr_noop("Coefficient of disadvantage (input of the route's DISADVANTAGE)"), "float32",
                           FLOAT_NODATA, 1, ("coefficient of disadvantage",)),
     OUTPUT_COMPONENTS: (tr_noop("Force components of F_b [kN] (bands rolling_kn, obstacle_kn, snow_kn)"),
-                        "float32", FLOAT_NODATA, len(COMPONENTS), COMPONENTS),
+                        "float32", FLOAT_NODATA, len(COMPONENT_BANDS), COMPONENT_BANDS),
 }
 
 

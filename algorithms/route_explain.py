@@ -30,6 +30,7 @@ from qgis.core import (
 from ..i18n_support import tr, tr_noop
 from ..model import route as mroute
 from ..model.effects import COMPONENTS as COMPONENT_BANDS
+from ..model.limits import LIMIT_BANDS
 from . import field_types as ft
 from . import raster_io as rio
 from . import route_common as rc
@@ -53,7 +54,9 @@ SEGMENT_FIELDS = (("route_id", ft.LONG), ("from_m", ft.DOUBLE), ("to_m", ft.DOUB
                   ("f_rolling_kn", ft.DOUBLE), ("f_obstacle_kn", ft.DOUBLE), ("f_snow_kn", ft.DOUBLE),
                   ("f_total_kn", ft.DOUBLE), ("energy_kj", ft.DOUBLE), ("time_s", ft.DOUBLE),
                   ("speed_m_s", ft.DOUBLE), ("nearest_limit", ft.STRING), ("limit_margin", ft.DOUBLE),
-                  ("dominant", ft.STRING), ("floor_share", ft.DOUBLE), ("f_terrain_kn", ft.DOUBLE))
+                  ("dominant", ft.STRING), ("floor_share", ft.DOUBLE), ("f_terrain_kn", ft.DOUBLE),
+                  ("lateral_margin", ft.DOUBLE), ("power_margin", ft.DOUBLE), ("bearing_margin", ft.DOUBLE),
+                  ("snow_margin", ft.DOUBLE), ("obstacle_margin", ft.DOUBLE))
 """OUTPUT_SEGMENTS attributes, in order: the keys of a model stretch (route_id: the route's feature)."""
 
 DOMINANT_COLOURS = {"slope": "#d7301f", "rolling": "#8c6d31", "obstacle": "#54278f", "snow": "#2b8cbe",
@@ -99,9 +102,13 @@ def segments_help() -> str:
         "slope_deg (mean, signed), lateral_deg (largest), f_slope_kn, f_rolling_kn, f_obstacle_kn, "
         "f_snow_kn (means weighted by surface length; F_b split by the COMPONENTS raster of the cost "
         "surface, empty without it), f_total_kn = energy / surface length, energy_kj, time_s, speed_m_s, "
-        "nearest_limit (lateral or power, eq 2.11) and limit_margin (1 − value / limit, 0 = at the "
-        "limit), dominant, floor_share (share of the length where the floor F_min binds: there f_total "
-        "exceeds the sum of the forces, elsewhere it equals it) and f_terrain_kn (F_b). The segments' "
+        "nearest_limit and limit_margin (1 − value / limit, the smallest on the stretch, 0 = at the limit) "
+        "among lateral (inclination across the move), power (eq 2.11) and, with the cost surface's limit bands "
+        "in COMPONENTS, bearing (1 − wheel load / safe wheel load), snow (1 − depth / depth limit) and obstacle "
+        "(1 − obstacle height / ground clearance), dominant, floor_share (share of the length where the floor "
+        "F_min binds: there f_total exceeds the sum of the forces, elsewhere it equals it), f_terrain_kn (F_b) "
+        "and each limit's margin: lateral_margin, power_margin, bearing_margin, snow_margin, obstacle_margin "
+        "(empty where unknown, e.g. a COMPONENTS raster with only the three force bands). The segments' "
         "energies and times add up to the route's.</p>")
 
 
@@ -131,7 +138,7 @@ def read_components(alg, parameters, context, grid, workdir, fb, feedback, box=N
         alg.fail(tr("{0}: the raster has no band named {1}; give the cost surface's OUTPUT_COMPONENTS "
                     "(bands {2}).").format(COMPONENTS, ", ".join(missing), ", ".join(COMPONENT_BANDS)))
     out = {}
-    for name in COMPONENT_BANDS:
+    for name in COMPONENT_BANDS + tuple(n for n in LIMIT_BANDS if n in names):  # older rasters: 3 bands
         band = names.index(name) + 1
         try:
             if box is None:

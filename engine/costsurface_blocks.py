@@ -16,6 +16,7 @@ import numpy as np
 from ..model import reasons
 from ..model.conditions import CONSTANT_CONDITIONS, RASTER_CONDITIONS
 from ..model.effects import COMPONENTS
+from ..model.limits import LIMIT_BANDS, limit_bands
 from ..model.terrain import CellConditions, horizontal_resistance
 from .blocks import BlockJob
 
@@ -28,6 +29,9 @@ OUTPUT_SAFE_LOAD = "OUTPUT_SAFE_LOAD"
 OUTPUT_CHAINS = "OUTPUT_CHAINS"
 OUTPUT_DISADVANTAGE = "OUTPUT_DISADVANTAGE"
 OUTPUT_COMPONENTS = "OUTPUT_COMPONENTS"
+COMPONENT_BANDS = tuple(COMPONENTS) + tuple(LIMIT_BANDS)
+"""The bands of OUTPUT_COMPONENTS: the force components of F_b (kN), then how close each cell comes to
+the bearing, snow-depth and obstacle limits (model/limits.py)."""
 
 FLOAT_NODATA = -9999.0
 CHAINS_NODATA = 255
@@ -35,7 +39,7 @@ FORBIDDEN_COEFF = 1.0e9
 """A coefficient of disadvantage at or above this counts as infinite (forbidden), §3.1.3."""
 
 DIAGNOSTIC_BANDS = {OUTPUT_ROLLING_COEFF: 2, OUTPUT_SINKAGE: 2, OUTPUT_SAFE_LOAD: 2, OUTPUT_CHAINS: 1,
-                    OUTPUT_DISADVANTAGE: 1, OUTPUT_COMPONENTS: len(COMPONENTS)}
+                    OUTPUT_DISADVANTAGE: 1, OUTPUT_COMPONENTS: len(COMPONENT_BANDS)}
 """Bands of the optional diagnostic outputs."""
 
 RASTER_CONDITION_NAMES = tuple(c.name for c in RASTER_CONDITIONS)
@@ -140,8 +144,11 @@ def make_block_function(machine, soils, constants, high_density, chains, ice, wa
         if OUTPUT_DISADVANTAGE in out:
             dd = np.broadcast_to(r.disadvantage, shape)
             values[OUTPUT_DISADVANTAGE] = np.where(np.isfinite(dd) & ~nodata, dd, np.nan)[np.newaxis]
-        if OUTPUT_COMPONENTS in out:  # the shares of F_b, nodata where the cell is no-go
-            values[OUTPUT_COMPONENTS] = np.stack([np.where(go, r.components[n], np.nan) for n in COMPONENTS])
+        if OUTPUT_COMPONENTS in out:  # the shares of F_b, nodata where the cell is no-go; then the limit bands
+            lim = limit_bands(machine, c.snow_depth_m, c.chains, c.obstacle_height_m,
+                              {"front": r.safe_load_front_kn, "rear": r.safe_load_rear_kn}, shape)
+            values[OUTPUT_COMPONENTS] = np.stack([np.where(go, r.components[n], np.nan) for n in COMPONENTS]
+                                                 + [np.where(nodata, np.nan, lim[n]) for n in LIMIT_BANDS])
         for name, v in values.items():
             _update_range(stats, name, v)
             out[name][...] = v  # float64 → float32 as the writer's astype did

@@ -22,7 +22,6 @@ import tempfile
 import numpy as np
 
 from ..model.conditions import CONSTANT_CONDITIONS, RASTER_CONDITIONS
-from ..model.effects import COMPONENTS
 from ..model.machine_io import machine_json, read_machine_file
 from ..model.soil import load_soil_table
 from . import blocks
@@ -38,7 +37,7 @@ OUTPUTS = {
     cb.OUTPUT_SAFE_LOAD: ("float32", cb.FLOAT_NODATA, 2, ("front axle", "rear axle")),
     cb.OUTPUT_CHAINS: ("uint8", cb.CHAINS_NODATA, 1, ("chains needed",)),
     cb.OUTPUT_DISADVANTAGE: ("float32", cb.FLOAT_NODATA, 1, ("coefficient of disadvantage",)),
-    cb.OUTPUT_COMPONENTS: ("float32", cb.FLOAT_NODATA, len(COMPONENTS), tuple(COMPONENTS)),
+    cb.OUTPUT_COMPONENTS: ("float32", cb.FLOAT_NODATA, len(cb.COMPONENT_BANDS), cb.COMPONENT_BANDS),
 }
 MACHINE_METADATA_KEY = "TM_MACHINE"
 

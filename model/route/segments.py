@@ -23,11 +23,18 @@ minimum is at least ``min_length_m`` long.  A stretch's figures are its own sums
   stretch's surface length where it binds (there f_total exceeds the sum);
 * ``slope_deg`` = atan(Σ Δz / Σ h) (signed), ``lateral_deg`` = the largest lateral
   inclination at either end of any move;
-* ``nearest_limit`` / ``limit_margin``: of the limits the move model checks, the one the
-  stretch comes closest to, as the relative margin 1 − value/limit (0 = at the limit):
-  ``lateral`` (inclination across the move against the lateral limit, §3.1.1) and
-  ``power`` (F against P_net / v_min, eq 2.11).  The cost surface's own limits (bearing,
-  snow depth, obstacle height, ice) leave no margin in its rasters and are not reported.
+* ``nearest_limit`` / ``limit_margin``: the limit the stretch comes closest to, as the
+  relative margin 1 − value/limit (0 = at the limit; docs/model.md "Why the route goes
+  there"), the smallest over its moves (both cells of each move for the cell limits).  The
+  move model's limits: ``lateral`` (inclination across the move against the lateral limit,
+  §3.1.1) and ``power`` (F against P_net / v_min, eq 2.11); the cost surface's, from the
+  extra bands of its OUTPUT_COMPONENTS (model/limits.py): ``bearing`` (the bearing_margin
+  band, 1 − W/W_max of the most loaded axle, eq 3.10–3.16, 3.22–3.23), ``snow`` (1 −
+  snow_depth_ratio, the depth against its limit of §3.2.1) and ``obstacle`` (1 −
+  obstacle_height_ratio, height against ground clearance).  The route model has no uphill
+  or downhill slope limit besides power.  Each margin is also its own field
+  (``<limit>_margin``), NaN where its band is missing (a three-band COMPONENTS raster or
+  none) or has no value on the stretch.
 """
 
 from __future__ import annotations
@@ -39,7 +46,7 @@ import numpy as np
 from .moves import evaluate_moves, path_moves
 from .surface import RouteSurface
 
-__all__ = ["SLOPE_BANDS_DEG", "MIN_STRETCH_M", "FORCES", "route_segments", "move_forces"]
+__all__ = ["SLOPE_BANDS_DEG", "MIN_STRETCH_M", "FORCES", "LIMITS", "route_segments", "move_forces"]
 
 SLOPE_BANDS_DEG = (-15.0, -5.0, 5.0, 15.0)
 """Edges of the slope bands of the grouping (α in degrees, uphill positive)."""
@@ -51,6 +58,14 @@ FORCES = ("slope", "rolling", "obstacle", "snow")
 """The force names of a stretch (``f_<name>_kn``); ``terrain`` is F̄_b without components."""
 
 COMPONENT_NAMES = ("rolling_kn", "obstacle_kn", "snow_kn")
+
+LIMITS = ("lateral", "power", "bearing", "snow", "obstacle")
+"""The limits of ``nearest_limit``, in the order of the ``<limit>_margin`` fields."""
+
+LIMIT_BANDS = {"bearing": ("bearing_margin", False), "snow": ("snow_depth_ratio", True),
+               "obstacle": ("obstacle_height_ratio", True)}
+"""Cost-surface limit → (its OUTPUT_COMPONENTS band, True when the band is a ratio value/limit:
+margin = 1 − ratio; False: the band is the margin)."""
 
 
 def move_forces(surface: RouteSurface, path: Sequence[Tuple[int, int]],
@@ -110,14 +125,38 @@ def _runs(classes: np.ndarray, length: np.ndarray, min_length_m: float) -> List[
     return [(a, b) for a, b in out]
 
 
-def _limits(m, sl, surface: RouteSurface) -> Tuple[str, float]:
-    """(nearest limit, relative margin 1 − value/limit) of the moves ``sl``."""
+def _cell_margins(path, components) -> Dict[str, np.ndarray]:
+    """Per cell of ``path``: the margin of each cost-surface limit whose band ``components`` has."""
+    out = {}
+    if components is None:
+        return out
+    p = np.asarray(path, dtype=np.int64).reshape(-1, 2)
+    for limit, (band, ratio) in LIMIT_BANDS.items():
+        if band in components:
+            v = np.asarray(components[band], dtype=float)[p[:, 0], p[:, 1]]
+            out[limit] = 1.0 - v if ratio else v
+    return out
+
+
+def _limits(m, sl, surface: RouteSurface, cells: Mapping[str, np.ndarray]) -> Dict[str, float]:
+    """Margin 1 − value/limit of every limit over the moves ``sl`` (the smallest; NaN: unknown)."""
     lat = float(np.maximum(m["lateral_a_deg"][sl], m["lateral_b_deg"][sl]).max())
-    margins = {"power": 1.0 - float(m["force_kn"][sl].max()) * surface.params.min_speed_m_s / surface.net_power_kw}
+    margins = {name: float("nan") for name in LIMITS}
+    margins["power"] = 1.0 - float(m["force_kn"][sl].max()) * surface.params.min_speed_m_s / surface.net_power_kw
     if surface.lateral_limit_deg > 0:
         margins["lateral"] = 1.0 - lat / surface.lateral_limit_deg
-    name = min(margins, key=margins.get)
-    return name, margins[name]
+    for limit, per_cell in cells.items():
+        v = per_cell[sl.start:sl.stop + 1]  # the cells of moves i0 … i1 − 1: path cells i0 … i1
+        if np.isfinite(v).any():
+            margins[limit] = float(np.nanmin(v))
+    return margins
+
+
+def _nearest(margins: Mapping[str, float]) -> Tuple[str, float]:
+    """(the limit with the smallest known margin, that margin)."""
+    known = {k: v for k, v in margins.items() if v == v}
+    name = min(known, key=known.get)
+    return name, known[name]
 
 
 def route_segments(surface: RouteSurface, path: Sequence[Tuple[int, int]],
@@ -131,13 +170,16 @@ def route_segments(surface: RouteSurface, path: Sequence[Tuple[int, int]],
     ``surface_length_m``, ``slope_deg``, ``lateral_deg``, ``f_slope_kn``, ``f_rolling_kn``,
     ``f_obstacle_kn``, ``f_snow_kn`` (NaN without components), ``f_terrain_kn`` (F̄_b),
     ``f_total_kn``, ``floor_share``, ``energy_kj``, ``time_s``, ``speed_m_s``, ``dominant``,
-    ``nearest_limit`` and ``limit_margin``.
+    ``nearest_limit``, ``limit_margin`` and ``<limit>_margin`` of every limit of :data:`LIMITS`.
+    ``components`` may also hold the cost surface's limit bands (``bearing_margin``,
+    ``snow_depth_ratio``, ``obstacle_height_ratio``) for those limits' margins.
     """
     if not min_length_m >= 0:
         raise ValueError(f"min_length_m must be >= 0, got {min_length_m!r}")
     if len(path) < 2:
         return []
     m = move_forces(surface, path, components)
+    cells = _cell_margins(path, components)
     h, s = m["length_m"], m["surface_length_m"]
     start_m = np.concatenate([[0.0], np.cumsum(h)])
     out = []
@@ -164,6 +206,9 @@ def route_segments(surface: RouteSurface, path: Sequence[Tuple[int, int]],
         else:
             dom = {"slope": abs(seg["f_slope_kn"]), "terrain": seg["f_terrain_kn"]}
         seg["dominant"] = max(dom, key=dom.get)
-        seg["nearest_limit"], seg["limit_margin"] = _limits(m, sl, surface)
+        margins = _limits(m, sl, surface, cells)
+        seg["nearest_limit"], seg["limit_margin"] = _nearest(margins)
+        for limit in LIMITS:
+            seg[limit + "_margin"] = margins[limit]
         out.append(seg)
     return out

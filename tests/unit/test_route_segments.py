@@ -98,3 +98,51 @@ def test_refuses_components_of_another_grid():
     s, route, comp = case()
     with pytest.raises(ValueError, match="rolling_kn"):
         R.route_segments(s, route.path, {k: v[:-1] for k, v in comp.items()})
+
+
+# ------------------------------------------------------------------ nearest limit (issue 13 item 3)
+
+def limit_case(fb_kn=20.0, tilt_deg=0.0, shape=(5, 30), **bands):
+    """A straight route along row 2 of a grid tilted north–south by ``tilt_deg`` (the lateral
+    inclination of an eastward move), F_b constant, and COMPONENTS with the given limit bands."""
+    rr = np.arange(shape[0], dtype=float)[:, None] * np.ones(shape)
+    dem = -rr * 10.0 * np.tan(np.radians(tilt_deg))          # rows run south: rising to the north
+    s = R.prepare_surface(dem, np.full(shape, fb_kn), (10.0, 10.0), weight_kn=W, net_power_kw=P, neighbours=8,
+                          lateral_limit_deg=8.5)
+    comp = {"rolling_kn": np.full(shape, fb_kn), "obstacle_kn": np.zeros(shape), "snow_kn": np.zeros(shape)}
+    comp.update({k: np.full(shape, v) if np.ndim(v) == 0 else v for k, v in bands.items()})
+    path = [(2, c) for c in range(shape[1])]
+    return R.route_segments(s, path, comp, min_length_m=1000.0)
+
+
+def test_each_limit_can_be_the_nearest_with_its_margin():
+    # flat, F = F_b = 20 kN: lateral margin 1, power margin 1 − 20·0.1/75
+    (g,) = limit_case()
+    assert g["lateral_margin"] == pytest.approx(1.0) and g["power_margin"] == pytest.approx(1 - 2.0 / 75)
+    assert g["nearest_limit"] == "power" and np.isnan(g["bearing_margin"]) and np.isnan(g["snow_margin"])
+    # 7° across the move against the 8.5° limit
+    (g,) = limit_case(tilt_deg=7.0)
+    assert g["nearest_limit"] == "lateral" and g["limit_margin"] == pytest.approx(1 - 7.0 / 8.5, rel=1e-9)
+    # F_b 700 kN against P_net / v_min = 750 kN
+    (g,) = limit_case(fb_kn=700.0)
+    assert g["nearest_limit"] == "power" and g["limit_margin"] == pytest.approx(1 - 70.0 / 75, rel=1e-9)
+    # the cost surface's limits from the extra bands: the smallest cell value on the stretch counts
+    bearing = np.full((5, 30), 0.9)
+    bearing[2, 17] = 0.3
+    (g,) = limit_case(bearing_margin=bearing, snow_depth_ratio=0.5, obstacle_height_ratio=0.2)
+    assert g["nearest_limit"] == "bearing" and g["limit_margin"] == pytest.approx(0.3)
+    assert g["snow_margin"] == pytest.approx(0.5) and g["obstacle_margin"] == pytest.approx(0.8)
+    (g,) = limit_case(bearing_margin=0.9, snow_depth_ratio=0.85, obstacle_height_ratio=0.2)
+    assert g["nearest_limit"] == "snow" and g["limit_margin"] == pytest.approx(0.15)
+    (g,) = limit_case(bearing_margin=0.9, snow_depth_ratio=0.5, obstacle_height_ratio=0.95)
+    assert g["nearest_limit"] == "obstacle" and g["limit_margin"] == pytest.approx(0.05)
+    # a cell off the route does not count
+    bearing = np.full((5, 30), 0.9)
+    bearing[1, 17] = 0.0
+    (g,) = limit_case(bearing_margin=bearing)
+    assert g["bearing_margin"] == pytest.approx(0.9)
+
+
+def test_limit_bands_without_values_leave_their_margin_unknown():
+    (g,) = limit_case(bearing_margin=np.nan, snow_depth_ratio=0.0)
+    assert np.isnan(g["bearing_margin"]) and g["snow_margin"] == 1.0 and g["nearest_limit"] == "power"
