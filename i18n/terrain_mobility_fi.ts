@@ -169,7 +169,8 @@
     </message>
     <message>
         <location filename="../algorithms/costsurface_inputs.py" line="57"/>
-        <location filename="../algorithms/route_common.py" line="148"/>
+        <location filename="../algorithms/route_common.py" line="155"/>
+        <location filename="../algorithms/route_common.py" line="171"/>
         <source>DEM: {0}</source>
         <translation>Korkeusmalli: {0}</translation>
     </message>
@@ -296,8 +297,8 @@
     </message>
     <message>
         <location filename="../algorithms/costsurface_params.py" line="160"/>
-        <location filename="../algorithms/route_common.py" line="67"/>
-        <location filename="../algorithms/wetness.py" line="127"/>
+        <location filename="../algorithms/route_common.py" line="68"/>
+        <location filename="../algorithms/wetness.py" line="128"/>
         <source>DEM (metres, projected CRS): defines the grid</source>
         <translation>Korkeusmalli (metrit, tasokoordinaatisto): määrää hilan</translation>
     </message>
@@ -369,7 +370,7 @@
     </message>
     <message>
         <location filename="../algorithms/costsurface_params.py" line="215"/>
-        <location filename="../algorithms/route_common.py" line="151"/>
+        <location filename="../algorithms/route_common.py" line="174"/>
         <source>DEM: every cell is nodata; give a DEM with heights.</source>
         <translation>DEM: jokainen solu on vailla arvoa; anna korkeusmalli, jossa on korkeuksia.</translation>
     </message>
@@ -1222,8 +1223,9 @@
     <message>
         <location filename="../algorithms/machine_params.py" line="208"/>
         <location filename="../algorithms/pipeline.py" line="373"/>
-        <location filename="../algorithms/route_common.py" line="136"/>
-        <location filename="../algorithms/route_explain.py" line="137"/>
+        <location filename="../algorithms/route_common.py" line="145"/>
+        <location filename="../algorithms/route_common.py" line="216"/>
+        <location filename="../algorithms/route_explain.py" line="150"/>
         <location filename="../algorithms/soil_params.py" line="154"/>
         <source>{0}: {1}</source>
         <translation>{0}: {1}</translation>
@@ -1382,180 +1384,180 @@
         <translation>Koneen lähtötiedot</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="60"/>
+        <location filename="../algorithms/optimalroute.py" line="61"/>
         <source>Accumulated cost to the nearest end</source>
         <translation>Kertynyt kustannus lähimpään loppupisteeseen</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="63"/>
+        <location filename="../algorithms/optimalroute.py" line="64"/>
         <source>Backlink (direction of the first move)</source>
         <translation>Paluulinkki (ensimmäisen siirtymän suunta)</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="64"/>
+        <location filename="../algorithms/optimalroute.py" line="65"/>
         <source>Backlink (direction code)</source>
         <translation>Paluulinkki (suuntakoodi)</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="88"/>
+        <location filename="../algorithms/optimalroute.py" line="89"/>
         <source>route,least cost,optimal route,off-road,cost distance,anisotropic,r.walk,forwarder,harvester</source>
         <translation>reitti,edullisin reitti,optimaalinen reitti,maastoajo,kustannusetäisyys,suunnasta riippuva,kuormatraktori,hakkuukone,route,least cost,optimal route,off-road,cost distance,anisotropic,r.walk,forwarder,harvester</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="95"/>
+        <location filename="../algorithms/optimalroute.py" line="96"/>
         <source>Optimal off-road route</source>
         <translation>Optimaalinen maastoreitti</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="98"/>
+        <location filename="../algorithms/optimalroute.py" line="99"/>
         <source>&lt;p&gt;The cheapest route of the machine across the terrain (§7): every move to one of the 8 neighbours (or 16 with knight moves) is priced in its direction of travel. For a move a→b: surface distance &lt;b&gt;s = √(h² + Δz²)&lt;/b&gt; [m]; along-move slope α → slope resistance &lt;b&gt;F_G = μ_G(α)·W&lt;/b&gt; (table 3.1, gentle downhill expulsive) [kN]; &lt;b&gt;F = F_G + ½(F_b(a) + F_b(b))&lt;/b&gt;, at least F_min = 0.015·W (paved road) [kN]; &lt;b&gt;energy = s·F&lt;/b&gt; [kJ] or &lt;b&gt;time = s / v&lt;/b&gt; [s] with v = min(v_max, v_terrain, P_net/F) [m/s], v_terrain the driving speed the terrain allows (slower uphill, downhill and on soft ground, loaded slower than empty; docs/model.md); both multiplied by the mean coefficient of disadvantage of a and b (≥ 0.1).&lt;/p&gt;&lt;p&gt;&lt;b&gt;No-go moves&lt;/b&gt;: a lateral inclination across the move above the limit (default 8.5°) at a or at b; P_net/F below 0.1 m/s (eq 2.11); a no-go cell (resistance nodata, DEM nodata, forbidden disadvantage) at a, at b, or — for diagonal and knight moves — in a cell the move passes, so a forbidden line is never jumped.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Inputs&lt;/b&gt;: DEM in a projected CRS (metres; a geographic DEM is refused); RESISTANCE = the Cost surface output F_b [kN], nodata = no-go; optional DISADVANTAGE raster (Cost surface diagnostic, nodata = forbidden). Rasters are aligned to the DEM grid with GDAL (nearest). Start and end points in any CRS are reprojected.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Routes&lt;/b&gt;: each start gets the cheapest route to any end (one exact search from all ends over the reversed moves), or with &lt;i&gt;route to every end&lt;/i&gt; one route per start and end. OUTPUT_ROUTES attributes: start_id, end_id (feature ids), cost (kJ or s, with disadvantage), length_m (horizontal), surface_length_m, energy_kj (Σ s·F), time_s (Σ s/v), max_slope_deg (largest |α|), max_lateral_deg, mean_speed_m_s (surface length / time), status (ok/error) and message (why a start has no route: outside the DEM, on nodata, in a no-go cell, or no route possible).&lt;/p&gt;&lt;p&gt;&lt;b&gt;Rasters&lt;/b&gt; (optional, off by default: without them one start and one end are routed with a fast search in a window around the two points): OUTPUT_ACCUMULATED = cost of the cheapest route from each cell to the nearest end (nodata where no route); OUTPUT_BACKLINK = direction code of the first move of that route (0 E, 1 NE, 2 N, 3 NW, 4 W, 5 SW, 6 S, 7 SE; knight moves 8 ENE, 9 NNE, 10 NNW, 11 WNW, 12 WSW, 13 SSW, 14 SSE, 15 ESE; −1 at the ends and where no route).&lt;/p&gt;</source>
         <translation>&lt;p&gt;Koneen edullisin reitti maaston poikki (§7): jokainen siirtymä yhteen 8 naapurista (tai 16:sta ratsun siirroin) hinnoitellaan ajosuunnassaan. Siirtymälle a→b: pintamatka &lt;b&gt;s = √(h² + Δz²)&lt;/b&gt; [m]; kaltevuus siirtymän suunnassa α → kaltevuusvastus &lt;b&gt;F_G = μ_G(α)·W&lt;/b&gt; (taulukko 3.1, loiva alamäki työntää) [kN]; &lt;b&gt;F = F_G + ½(F_b(a) + F_b(b))&lt;/b&gt;, vähintään F_min = 0,015·W (päällystetty tie) [kN]; &lt;b&gt;energia = s·F&lt;/b&gt; [kJ] tai &lt;b&gt;aika = s / v&lt;/b&gt; [s], missä v = min(v_max, v_terrain, P_net/F) [m/s], v_terrain maaston sallima ajonopeus (hitaampi ylä- ja alamäessä ja pehmeällä maalla, kuormattuna hitaampi kuin tyhjänä; docs/model.md); molemmat kerrotaan a:n ja b:n haittakertoimien keskiarvolla (≥ 0,1).&lt;/p&gt;&lt;p&gt;&lt;b&gt;Ajokelvottomat siirtymät&lt;/b&gt;: sivukaltevuus siirtymän poikki yli rajan (oletus 8,5°) a:ssa tai b:ssä; P_net/F alle 0,1 m/s (kaava 2.11); ajokelvoton solu (kulkuvastus nodata, korkeusmalli nodata, kielletty haitta) a:ssa, b:ssä tai — vino- ja ratsusiirroilla — solussa, jonka kautta siirtymä kulkee, joten kiellettyä viivaa ei koskaan ylitetä hypäten.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Syötteet&lt;/b&gt;: korkeusmalli tasokoordinaatistossa (metrit; maantieteellinen korkeusmalli hylätään); RESISTANCE = Kustannuspinnan tulos F_b [kN], nodata = ajokelvoton; valinnainen DISADVANTAGE-rasteri (Kustannuspinnan diagnostiikka, nodata = kielletty). Rasterit sovitetaan korkeusmallin hilaan GDALilla (lähin naapuri). Minkä tahansa koordinaattijärjestelmän lähtö- ja loppupisteet projisoidaan.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Reitit&lt;/b&gt;: jokainen lähtöpiste saa edullisimman reitin mihin tahansa loppupisteeseen (yksi tarkka haku kaikista loppupisteistä käännettyjä siirtymiä pitkin), tai valinnalla &lt;i&gt;reitti jokaiseen loppupisteeseen&lt;/i&gt; yhden reitin jokaista lähtö- ja loppupistettä kohti. OUTPUT_ROUTES-ominaisuustiedot: start_id, end_id (kohteiden id:t), cost (kJ tai s, haitta mukana), length_m (vaakapituus), surface_length_m, energy_kj (Σ s·F), time_s (Σ s/v), max_slope_deg (suurin |α|), max_lateral_deg, mean_speed_m_s (pintapituus / aika), status (ok/error) ja message (miksi lähtöpisteellä ei ole reittiä: korkeusmallin ulkopuolella, nodata-solussa, ajokelvottomassa solussa tai reitti mahdoton).&lt;/p&gt;&lt;p&gt;&lt;b&gt;Rasterit&lt;/b&gt; (valinnaiset, oletuksena pois: ilman niitä yksi lähtö- ja loppupiste reititetään nopealla haulla pisteiden ympärille rajatussa ikkunassa): OUTPUT_ACCUMULATED = kunkin solun edullisimman reitin kustannus lähimpään loppupisteeseen (nodata, jos reittiä ei ole); OUTPUT_BACKLINK = reitin ensimmäisen siirtymän suuntakoodi (0 E, 1 NE, 2 N, 3 NW, 4 W, 5 SW, 6 S, 7 SE; ratsun siirrot 8 ENE, 9 NNE, 10 NNW, 11 WNW, 12 WSW, 13 SSW, 14 SSE, 15 ESE; −1 loppupisteissä ja missä reittiä ei ole).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="135"/>
+        <location filename="../algorithms/optimalroute.py" line="136"/>
         <source>Start points</source>
         <translation>Lähtöpisteet</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="137"/>
+        <location filename="../algorithms/optimalroute.py" line="138"/>
         <source>End points</source>
         <translation>Loppupisteet</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="140"/>
+        <location filename="../algorithms/optimalroute.py" line="141"/>
         <source>Coefficient of disadvantage raster (nodata = forbidden)</source>
         <translation>Haittakerroinrasteri (nodata = kielletty)</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="143"/>
+        <location filename="../algorithms/optimalroute.py" line="144"/>
         <source>Route from every start to every end (else: to the cheapest end)</source>
         <translation>Reitti jokaisesta lähtöpisteestä jokaiseen loppupisteeseen (muuten: edullisimpaan loppupisteeseen)</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="145"/>
+        <location filename="../algorithms/optimalroute.py" line="146"/>
         <source>Alternative routes per route (0 = none)</source>
         <translation>Vaihtoehtoisia reittejä reittiä kohden (0 = ei yhtään)</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="147"/>
+        <location filename="../algorithms/optimalroute.py" line="148"/>
         <source>Optimal routes</source>
         <translation>Optimaaliset reitit</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="167"/>
+        <location filename="../algorithms/optimalroute.py" line="177"/>
         <location filename="../algorithms/standstoroad.py" line="129"/>
         <source>Reading the DEM and the resistance</source>
         <translation>Korkeusmallin ja vastuksen luku</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="171"/>
+        <location filename="../algorithms/optimalroute.py" line="180"/>
         <source>Grid: {0} × {1} cells of {2:g} × {3:g} m; W = {4:.1f} kN, P_net = {5:.1f} kW, F_min = {6:.2f} kN.</source>
         <translation>Hila: {0} × {1} solua, solukoko {2:g} × {3:g} m; W = {4:.1f} kN, P_net = {5:.1f} kW, F_min = {6:.2f} kN.</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="179"/>
+        <location filename="../algorithms/optimalroute.py" line="201"/>
         <source>Start and end points on the grid</source>
         <translation>Alku- ja loppupisteet hilaan</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="185"/>
-        <location filename="../algorithms/optimalroute.py" line="360"/>
-        <location filename="../algorithms/optimalroute.py" line="371"/>
+        <location filename="../algorithms/optimalroute.py" line="205"/>
+        <location filename="../algorithms/optimalroute.py" line="397"/>
+        <location filename="../algorithms/optimalroute.py" line="408"/>
         <source>end {0} is {1}</source>
         <translation>loppupiste {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="187"/>
+        <location filename="../algorithms/optimalroute.py" line="207"/>
         <source>Searching the cheapest routes</source>
         <translation>Edullisimpien reittien haku</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="195"/>
+        <location filename="../algorithms/optimalroute.py" line="226"/>
         <source>Searching the alternative routes</source>
         <translation>Vaihtoehtoisten reittien haku</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="197"/>
+        <location filename="../algorithms/optimalroute.py" line="228"/>
         <source>Writing the routes</source>
         <translation>Reittien kirjoitus</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="201"/>
+        <location filename="../algorithms/optimalroute.py" line="232"/>
         <source>Writing the route segments</source>
         <translation>Reittiosuuksien kirjoitus</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="204"/>
+        <location filename="../algorithms/optimalroute.py" line="240"/>
         <source>Searching the corridor</source>
         <translation>Käytävän haku</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="207"/>
+        <location filename="../algorithms/optimalroute.py" line="243"/>
         <source>Writing the accumulated cost and backlink rasters</source>
         <translation>Kertyneen kustannuksen ja suuntarasterin kirjoitus</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="242"/>
+        <location filename="../algorithms/optimalroute.py" line="279"/>
         <source>{0}: the point layer could not be read.</source>
         <translation>{0}: pistetasoa ei voitu lukea.</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="244"/>
+        <location filename="../algorithms/optimalroute.py" line="281"/>
         <source>start</source>
         <translation>lähtöpiste</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="244"/>
+        <location filename="../algorithms/optimalroute.py" line="281"/>
         <source>end</source>
         <translation>loppupiste</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="249"/>
+        <location filename="../algorithms/optimalroute.py" line="286"/>
         <source>{0} {1} has no geometry</source>
         <translation>{0} {1}: ei geometriaa</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="253"/>
+        <location filename="../algorithms/optimalroute.py" line="290"/>
         <source>{0} {1} cannot be reprojected to the DEM CRS: {2}</source>
         <translation>{0} {1}: ei voi projisoida korkeusmallin koordinaattijärjestelmään: {2}</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="258"/>
+        <location filename="../algorithms/optimalroute.py" line="295"/>
         <source>{0} {1} is a multipoint: its first point is used.</source>
         <translation>{0} {1} on monipiste: käytetään sen ensimmäistä pistettä.</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="263"/>
+        <location filename="../algorithms/optimalroute.py" line="300"/>
         <source>{0} {1} is outside the DEM</source>
         <translation>{0} {1} on korkeusmallin ulkopuolella</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="265"/>
+        <location filename="../algorithms/optimalroute.py" line="302"/>
         <source>{0}: the layer has no features.</source>
         <translation>{0}: tasolla ei ole kohteita.</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="303"/>
+        <location filename="../algorithms/optimalroute.py" line="340"/>
         <source>{0} of {1} routes found.</source>
         <translation>{0}/{1} reittiä löytyi.</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="362"/>
+        <location filename="../algorithms/optimalroute.py" line="399"/>
         <source>no usable end point: {0}</source>
         <translation>ei käyttökelpoista loppupistettä: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="366"/>
+        <location filename="../algorithms/optimalroute.py" line="403"/>
         <source>no route possible from start {0} to any end</source>
         <translation>reitti lähtöpisteestä {0} mihinkään loppupisteeseen ei ole mahdollinen</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="367"/>
+        <location filename="../algorithms/optimalroute.py" line="404"/>
         <source>no route possible from start {0} to end {1}</source>
         <translation>reitti lähtöpisteestä {0} loppupisteeseen {1} ei ole mahdollinen</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="370"/>
+        <location filename="../algorithms/optimalroute.py" line="407"/>
         <source>start {0} is {1}</source>
         <translation>lähtöpiste {0}: {1}</translation>
     </message>
@@ -1610,142 +1612,142 @@
         <translation>koodeja {0} ei tunneta.</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="69"/>
+        <location filename="../algorithms/route_common.py" line="70"/>
         <source>Horizontal resistance F_b [kN] (Cost surface output; nodata = no-go)</source>
         <translation>Vaakasuora kulkuvastus F_b [kN] (Kustannuspinnan tulos; nodata = ajokelvoton)</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="75"/>
+        <location filename="../algorithms/route_common.py" line="76"/>
         <source>Probability of no-go P (Trafficability risk output, 0–1; nodata = no-go)</source>
         <translation>Kulkukelvottomuuden todennäköisyys P (Kulkukelpoisuusriski-tulos, 0–1; nodata = ei kuljettava)</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="77"/>
+        <location filename="../algorithms/route_common.py" line="78"/>
         <source>Highest P(no-go) a route may enter (with P_NOGO)</source>
         <translation>Suurin P(ei kuljettava), jolle reitti saa mennä (P_NOGO:n kanssa)</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="83"/>
+        <location filename="../algorithms/route_common.py" line="84"/>
         <source>&lt;p&gt;&lt;b&gt;Risk&lt;/b&gt;: with P_NOGO (the Trafficability risk output, 0–1) every cell whose probability of no-go is above MAX_P_NOGO (default 0.1), or nodata, is no-go: the routes keep to cells where the go is sure enough. The routes' attribute max_p_nogo is the largest P(no-go) on the route (empty without P_NOGO).&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Riski&lt;/b&gt;: kun P_NOGO (Kulkukelpoisuusriski-algoritmin tulos, 0–1) on annettu, jokainen solu, jonka kulkukelvottomuuden todennäköisyys on yli MAX_P_NOGO:n (oletus 0.1) tai joka on nodata, on kulkukelvoton: reitit pysyvät soluissa, joissa kulkukelpoisuus on riittävän varma. Reittien ominaisuus max_p_nogo on reitin suurin P(ei kuljettava) (tyhjä ilman P_NOGO:a).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="91"/>
+        <location filename="../algorithms/route_common.py" line="92"/>
         <source>Moves: 8 neighbours or 16 (with knight moves)</source>
         <translation>Siirtymät: 8 naapuria tai 16 (ratsun siirrot mukana)</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="95"/>
+        <location filename="../algorithms/route_common.py" line="96"/>
         <source>Cost to minimise: energy (kJ) or time (s)</source>
         <translation>Minimoitava kustannus: energia (kJ) tai aika (s)</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="100"/>
+        <location filename="../algorithms/route_common.py" line="101"/>
         <source>Lateral inclination limit [°] (§3.1.1)</source>
         <translation>Sivukaltevuuden raja [°] (§3.1.1)</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="154"/>
+        <location filename="../algorithms/route_common.py" line="177"/>
         <source>a horizontal resistance F_b is ≥ 0 kN (use the cost surface's OUTPUT_RESISTANCE)</source>
         <translation>vaakasuora vastus F_b on ≥ 0 kN (käytä kustannuspinnan tulosta OUTPUT_RESISTANCE)</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="157"/>
+        <location filename="../algorithms/route_common.py" line="180"/>
         <source>RESISTANCE has no passable cell: every cell is no-go or nodata. Look at the cost surface's reason raster (OUTPUT_REASON) to see which limit fails (e.g. snow too deep).</source>
         <translation>RESISTANCE-rasterissa ei ole yhtään kuljettavaa solua: jokainen solu on kulkukelvoton tai vailla arvoa. Katso kustannuspinnan syyrasterista (OUTPUT_REASON), mikä raja ylittyy (esim. liian syvä lumi).</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="164"/>
+        <location filename="../algorithms/route_common.py" line="187"/>
         <source>a coefficient of disadvantage is 0 … ∞</source>
         <translation>haittakerroin on 0 … ∞</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="175"/>
+        <location filename="../algorithms/route_common.py" line="288"/>
         <source>{0}: a probability of no-go is 0 … 1; the raster has values from {1:g} to {2:g}.</source>
         <translation>{0}: kulkukelvottomuuden todennäköisyys on 0 … 1; rasterin arvot ovat {1:g} … {2:g}.</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="195"/>
+        <location filename="../algorithms/route_common.py" line="309"/>
         <source>{0}: {1} cell(s) are negative (lowest {2:g}); {3}. Set them to nodata (no-go) or fix the raster.</source>
         <translation>{0}: {1} solua on negatiivisia (pienin {2:g}); {3}. Aseta ne arvottomiksi (kulkukelvoton) tai korjaa rasteri.</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="243"/>
+        <location filename="../algorithms/route_common.py" line="366"/>
         <source>outside the DEM</source>
         <translation>korkeusmallin ulkopuolella</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="244"/>
+        <location filename="../algorithms/route_common.py" line="367"/>
         <source>on DEM nodata</source>
         <translation>korkeusmallin nodata-solussa</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="245"/>
+        <location filename="../algorithms/route_common.py" line="368"/>
         <source>in a no-go cell of the resistance raster</source>
         <translation>kulkuvastusrasterin ajokelvottomassa solussa</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="246"/>
+        <location filename="../algorithms/route_common.py" line="369"/>
         <source>in a forbidden cell (coefficient of disadvantage infinite)</source>
         <translation>kielletyssä solussa (haittakerroin ääretön)</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_explain.py" line="47"/>
+        <location filename="../algorithms/route_explain.py" line="48"/>
         <source>Corridor: cost of the best route through each cell / optimum</source>
         <translation>Käytävä: solun kautta kulkevan parhaan reitin kustannus / optimi</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_explain.py" line="48"/>
+        <location filename="../algorithms/route_explain.py" line="49"/>
         <source>Corridor (cost / optimum)</source>
         <translation>Käytävä (kustannus / optimi)</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_explain.py" line="69"/>
+        <location filename="../algorithms/route_explain.py" line="72"/>
         <source>Force components of F_b [kN] (Cost surface OUTPUT_COMPONENTS: bands rolling_kn, obstacle_kn, snow_kn)</source>
         <translation>F_b:n voimakomponentit [kN] (Kustannuspinnan OUTPUT_COMPONENTS: kanavat rolling_kn, obstacle_kn, snow_kn)</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_explain.py" line="72"/>
+        <location filename="../algorithms/route_explain.py" line="75"/>
         <source>Route segments (stretches of similar terrain)</source>
         <translation>Reittiosuudet (samankaltaisen maaston osuudet)</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_explain.py" line="79"/>
+        <location filename="../algorithms/route_explain.py" line="82"/>
         <source>Corridor: routes costing at most this much more than the optimum [%]</source>
         <translation>Käytävä: reitit, jotka maksavat enintään näin paljon optimia enemmän [%]</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_explain.py" line="84"/>
+        <location filename="../algorithms/route_explain.py" line="87"/>
         <source>&lt;p&gt;&lt;b&gt;Alternatives&lt;/b&gt; (ALTERNATIVES = k &gt; 0): per route up to k further routes by iterative penalty: the coefficient of disadvantage of the cells of each candidate is doubled and the route searched again; a candidate is kept when at most half of its horizontal length runs between cells of the routes before it. OUTPUT_ROUTES then has route_id (1, 2, … in the layer's order), rank (0 = the optimum), extra_cost_pct (true, unpenalised cost over the optimum − 1, in %) and shared_fraction; these fields are also written with OUTPUT_SEGMENTS.&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Vaihtoehdot&lt;/b&gt; (ALTERNATIVES = k &gt; 0): kullekin reitille enintään k muuta reittiä toistuvalla sakotuksella: kunkin ehdokkaan solujen haittakerroin kaksinkertaistetaan ja reitti haetaan uudelleen; ehdokas hyväksytään, kun enintään puolet sen vaakapituudesta kulkee aiempien reittien solujen välillä. OUTPUT_ROUTES saa silloin kentät route_id (1, 2, … tason järjestyksessä), rank (0 = optimi), extra_cost_pct (todellinen, sakottamaton kustannus optimiin nähden − 1, %) ja shared_fraction; nämä kentät kirjoitetaan myös OUTPUT_SEGMENTS-tuloksen kanssa.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_explain.py" line="94"/>
-        <source>&lt;p&gt;&lt;b&gt;Segments&lt;/b&gt; (OUTPUT_SEGMENTS, optional): each route cut into stretches of one dominant force (the largest of |F_G|, rolling, obstacle and snow; without COMPONENTS: slope against F_b, called terrain) and one slope band (cut at −15°, −5°, 5°, 15°); stretches shorter than 50 m join the one before. Fields: route_id (the route's feature), from_m, to_m, length_m (horizontal), slope_deg (mean, signed), lateral_deg (largest), f_slope_kn, f_rolling_kn, f_obstacle_kn, f_snow_kn (means weighted by surface length; F_b split by the COMPONENTS raster of the cost surface, empty without it), f_total_kn = energy / surface length, energy_kj, time_s, speed_m_s, nearest_limit (lateral or power, eq 2.11) and limit_margin (1 − value / limit, 0 = at the limit), dominant, floor_share (share of the length where the floor F_min binds: there f_total exceeds the sum of the forces, elsewhere it equals it) and f_terrain_kn (F_b). The segments' energies and times add up to the route's.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;&lt;b&gt;Osuudet&lt;/b&gt; (OUTPUT_SEGMENTS, valinnainen): kukin reitti jaettuna osuuksiin, joilla on yksi hallitseva voima (suurin arvoista |F_G|, vierintä, esteet ja lumi; ilman COMPONENTS-rasteria: kaltevuus F_b:tä vastaan, nimellä terrain) ja yksi kaltevuusluokka (rajat −15°, −5°, 5°, 15°); alle 50 m:n osuudet liitetään edelliseen. Kentät: route_id (reitin kohde), from_m, to_m, length_m (vaakasuora), slope_deg (keskiarvo, etumerkillinen), lateral_deg (suurin), f_slope_kn, f_rolling_kn, f_obstacle_kn, f_snow_kn (pintapituudella painotetut keskiarvot; F_b jaettuna kustannuspinnan COMPONENTS-rasterin mukaan, tyhjä ilman sitä), f_total_kn = energia / pintapituus, energy_kj, time_s, speed_m_s, nearest_limit (lateral tai power, yhtälö 2.11) ja limit_margin (1 − arvo / raja, 0 = rajalla), dominant, floor_share (pituuden osuus, jolla alaraja F_min määrää: siellä f_total ylittää voimien summan, muualla se on yhtä suuri) ja f_terrain_kn (F_b). Osuuksien energiat ja ajat summautuvat reitin arvoiksi.&lt;/p&gt;</translation>
+        <location filename="../algorithms/route_explain.py" line="97"/>
+        <source>&lt;p&gt;&lt;b&gt;Segments&lt;/b&gt; (OUTPUT_SEGMENTS, optional): each route cut into stretches of one dominant force (the largest of |F_G|, rolling, obstacle and snow; without COMPONENTS: slope against F_b, called terrain) and one slope band (cut at −15°, −5°, 5°, 15°); stretches shorter than 50 m join the one before. Fields: route_id (the route's feature), from_m, to_m, length_m (horizontal), slope_deg (mean, signed), lateral_deg (largest), f_slope_kn, f_rolling_kn, f_obstacle_kn, f_snow_kn (means weighted by surface length; F_b split by the COMPONENTS raster of the cost surface, empty without it), f_total_kn = energy / surface length, energy_kj, time_s, speed_m_s, nearest_limit and limit_margin (1 − value / limit, the smallest on the stretch, 0 = at the limit) among lateral (inclination across the move), power (eq 2.11) and, with the cost surface's limit bands in COMPONENTS, bearing (1 − wheel load / safe wheel load), snow (1 − depth / depth limit) and obstacle (1 − obstacle height / ground clearance), dominant, floor_share (share of the length where the floor F_min binds: there f_total exceeds the sum of the forces, elsewhere it equals it), f_terrain_kn (F_b) and each limit's margin: lateral_margin, power_margin, bearing_margin, snow_margin, obstacle_margin (empty where unknown, e.g. a COMPONENTS raster with only the three force bands). The segments' energies and times add up to the route's.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Osuudet&lt;/b&gt; (OUTPUT_SEGMENTS, valinnainen): kukin reitti jaettuna osuuksiin, joilla on yksi hallitseva voima (suurin arvoista |F_G|, vierintä, esteet ja lumi; ilman COMPONENTS-rasteria: kaltevuus F_b:tä vastaan, nimellä terrain) ja yksi kaltevuusluokka (rajat −15°, −5°, 5°, 15°); alle 50 m:n osuudet liitetään edelliseen. Kentät: route_id (reitin kohde), from_m, to_m, length_m (vaakasuora), slope_deg (keskiarvo, etumerkillinen), lateral_deg (suurin), f_slope_kn, f_rolling_kn, f_obstacle_kn, f_snow_kn (pintapituudella painotetut keskiarvot; F_b jaettuna kustannuspinnan COMPONENTS-rasterin mukaan, tyhjä ilman sitä), f_total_kn = energia / pintapituus, energy_kj, time_s, speed_m_s, nearest_limit ja limit_margin (1 − arvo / raja, osuuden pienin, 0 = rajalla) rajoista lateral (sivukaltevuus liikkeen poikki), power (yhtälö 2.11) ja, kun COMPONENTS-rasterissa on kustannuspinnan rajakaistat, bearing (1 − pyöräkuorma / sallittu pyöräkuorma), snow (1 − syvyys / syvyysraja) ja obstacle (1 − esteen korkeus / maavara), dominant, floor_share (pituuden osuus, jolla alaraja F_min määrää: siellä f_total ylittää voimien summan, muualla se on yhtä suuri), f_terrain_kn (F_b) ja kunkin rajan marginaali: lateral_margin, power_margin, bearing_margin, snow_margin, obstacle_margin (tyhjä, missä tuntematon, esim. COMPONENTS-rasterissa vain kolme voimakaistaa). Osuuksien energiat ja ajat summautuvat reitin arvoiksi.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_explain.py" line="109"/>
+        <location filename="../algorithms/route_explain.py" line="116"/>
         <source>&lt;p&gt;&lt;b&gt;Corridor&lt;/b&gt; (OUTPUT_CORRIDOR, optional): for each cell the cost of the best start→end route through it divided by the optimum (one search from the ends and one from each start), where it is at most 1 + CORRIDOR_PCT/100; nodata elsewhere.&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Käytävä&lt;/b&gt; (OUTPUT_CORRIDOR, valinnainen): kullekin solulle sen kautta kulkevan parhaan lähtö→loppu-reitin kustannus jaettuna optimilla (yksi haku loppupisteistä ja yksi kustakin lähtöpisteestä), missä se on enintään 1 + CORRIDOR_PCT/100; muualla nodata.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_explain.py" line="129"/>
+        <location filename="../algorithms/route_explain.py" line="138"/>
         <source>{0}: the raster has no band named {1}; give the cost surface's OUTPUT_COMPONENTS (bands {2}).</source>
         <translation>{0}: rasterissa ei ole kanavaa nimeltä {1}; anna kustannuspinnan OUTPUT_COMPONENTS (kanavat {2}).</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_explain.py" line="143"/>
+        <location filename="../algorithms/route_explain.py" line="158"/>
         <source>{0}: in {1} of {2} passable cells the components do not add up to RESISTANCE; are they from the same cost surface run? The segments split F_b in proportion to them.</source>
         <translation>{0}: {1}/{2} kuljettavassa solussa komponenttien summa ei ole RESISTANCE; ovatko ne samasta kustannuspinnan ajosta? Osuudet jakavat F_b:n niiden suhteessa.</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_explain.py" line="169"/>
+        <location filename="../algorithms/route_explain.py" line="189"/>
         <source>{0} route segments written.</source>
         <translation>{0} reittiosuutta kirjoitettu.</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_explain.py" line="189"/>
+        <location filename="../algorithms/route_explain.py" line="209"/>
         <source>{0}: give the percentage for OUTPUT_CORRIDOR (0 … 1000).</source>
         <translation>{0}: anna prosentti OUTPUT_CORRIDOR-tulokselle (0 … 1000).</translation>
     </message>
@@ -2577,157 +2579,152 @@
         <translation>{0}: yhdelläkään polygonilla ei ole käyttökelpoista arvoa.</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="63"/>
+        <location filename="../algorithms/wetness.py" line="64"/>
         <source>Depth to water [m]</source>
         <translation>Syvyys veteen [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="64"/>
+        <location filename="../algorithms/wetness.py" line="65"/>
         <source>Depth to water (m)</source>
         <translation>Syvyys veteen (m)</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="66"/>
+        <location filename="../algorithms/wetness.py" line="67"/>
         <source>Contributing area [ha]</source>
         <translation>Valuma-ala [ha]</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="67"/>
+        <location filename="../algorithms/wetness.py" line="68"/>
         <source>Contributing area (ha)</source>
         <translation>Valuma-ala (ha)</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="69"/>
+        <location filename="../algorithms/wetness.py" line="70"/>
         <source>Streams (1 = stream cell)</source>
         <translation>Uomat (1 = uomasolu)</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="70"/>
+        <location filename="../algorithms/wetness.py" line="71"/>
         <source>Streams</source>
         <translation>Uomat</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="71"/>
+        <location filename="../algorithms/wetness.py" line="72"/>
         <source>Soil water content [%] (with soil)</source>
         <translation>Maan vesipitoisuus [%] (maalajin kanssa)</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="72"/>
+        <location filename="../algorithms/wetness.py" line="73"/>
         <source>Soil water content (%)</source>
         <translation>Maan vesipitoisuus (%)</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="94"/>
+        <location filename="../algorithms/wetness.py" line="95"/>
         <source>wetness,depth to water,DTW,flow accumulation,streams,moisture,priority-flood,D8,Metsäkeskus</source>
         <translation>märkyys,syvyys veteen,DTW,valuma-ala,uomat,kosteus,priority-flood,D8,Metsäkeskus</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="97"/>
+        <location filename="../algorithms/wetness.py" line="98"/>
         <source>Wetness from the DEM (depth to water)</source>
         <translation>Märkyys korkeusmallista (syvyys veteen)</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="100"/>
+        <location filename="../algorithms/wetness.py" line="101"/>
         <source>&lt;p&gt;Maps where the ground is wet from the DEM alone, with the cartographic &lt;b&gt;depth to water&lt;/b&gt; (DTW, m) of Murphy et al. (2007, 2009): the height above the nearest stream or water cell along the easiest way there, DTW = Σ slope × step length. Depressions are filled by Priority-Flood + ε (Barnes et al. 2014), flow goes to the steepest of the 8 neighbours (D8), and a cell is a &lt;b&gt;stream&lt;/b&gt; where its contributing area reaches the flow-initiation area. A step between neighbouring cells costs the mean slope (rise/run) of the two cells times the step's horizontal length in metres, as GRASS r.cost does with the slope as friction.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Flow-initiation area&lt;/b&gt; [ha] (STREAM_AREA_HA, default 4 ha): smaller values give more streams and a wetter map. Published best values are about 1–2 ha on till and 8–16 ha on sorted sediments (Ågren et al. 2014). &lt;b&gt;Water polygons&lt;/b&gt; (lakes, rivers) have DTW 0. The DEM must be in a projected CRS (metres); cells on the DEM's edge and next to nodata drain out of the grid.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Outputs&lt;/b&gt;: DTW [m]; contributing area [ha] (the cell itself included); streams (1 = stream cell, 0 = other); with soil, the &lt;b&gt;soil water content&lt;/b&gt; [%] for the cost surface's MOISTURE_RASTER: the soil's natural moisture where DTW ≥ the dry-ground DTW (default 1 m), rising linearly to its liquid limit at DTW 0 (soils without a liquid limit keep the natural moisture).&lt;/p&gt;</source>
         <translation>&lt;p&gt;Kartoittaa maan märkyyden pelkästä korkeusmallista Murphyn ym. (2007, 2009) kartografisella &lt;b&gt;syvyydellä veteen&lt;/b&gt; (DTW, m): korkeus lähimmän uoma- tai vesisolun yläpuolella helpointa reittiä sinne, DTW = Σ kaltevuus × askeleen pituus. Painanteet täytetään Priority-Flood + ε -menetelmällä (Barnes ym. 2014), vesi virtaa jyrkimpään kahdeksasta naapurista (D8), ja solu on &lt;b&gt;uoma&lt;/b&gt;, kun sen valuma-ala saavuttaa uoman alkamisalan. Naapurisolujen välinen askel maksaa solujen keskimääräisen kaltevuuden (nousu/matka) kertaa askeleen vaakapituus metreinä, kuten GRASSin r.cost kaltevuus kitkana.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Uoman alkamisala&lt;/b&gt; [ha] (STREAM_AREA_HA, oletus 4 ha): pienempi arvo antaa enemmän uomia ja märemmän kartan. Julkaistut parhaat arvot ovat noin 1–2 ha moreenilla ja 8–16 ha lajittuneilla maalajeilla (Ågren ym. 2014). &lt;b&gt;Vesialueiden polygoneilla&lt;/b&gt; (järvet, joet) DTW on 0. Korkeusmallin on oltava tasokoordinaatistossa (metrit); korkeusmallin reunan ja nodata-solujen viereiset solut purkavat vetensä hilan ulkopuolelle.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Tulokset&lt;/b&gt;: DTW [m]; valuma-ala [ha] (solu itse mukaan lukien); uomat (1 = uomasolu, 0 = muu); maalajin kanssa &lt;b&gt;maan vesipitoisuus&lt;/b&gt; [%] kustannuspinnan MOISTURE_RASTER-syötteeksi: maalajin luontainen kosteus, kun DTW ≥ kuivan maan DTW (oletus 1 m), nousten lineaarisesti juoksurajaan, kun DTW on 0 (maalajit, joilla ei ole juoksurajaa, pitävät luontaisen kosteutensa).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="116"/>
+        <location filename="../algorithms/wetness.py" line="117"/>
         <source>&lt;p&gt;&lt;b&gt;Soil&lt;/b&gt; as in the cost surface: a code raster, or polygons with a code field, codes of the soil table or (SOIL_CODE_LIST = metsakeskus) the soil types of the Finnish Forest Centre's stand data (field &lt;code&gt;soiltype&lt;/code&gt;). When the soil polygons have a &lt;code&gt;drainagestate&lt;/code&gt; field (Metsäkeskus ojitustilanne), the drainage state moves the DTW used for the moisture: an undrained mire is at the water table, a drained peatland about 0.4 m drier (resources/metsakeskus_drainage.csv, replaceable as DRAINAGE_TABLE). The DTW output itself is the DEM's.&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Maalaji&lt;/b&gt; kuten kustannuspinnassa: koodirasteri tai polygonit koodikenttineen, maalajitaulukon koodeja tai (SOIL_CODE_LIST = metsakeskus) Suomen metsäkeskuksen kuviotietojen maaperäkoodeja (kenttä &lt;code&gt;soiltype&lt;/code&gt;). Jos maalajipolygoneilla on kenttä &lt;code&gt;drainagestate&lt;/code&gt; (Metsäkeskuksen ojitustilanne), ojitustilanne siirtää kosteuden laskennassa käytettyä DTW:tä: ojittamaton suo on pohjaveden pinnan tasalla, turvekangas noin 0,4 m kuivempi (resources/metsakeskus_drainage.csv, korvattavissa DRAINAGE_TABLE-syötteellä). DTW-tulos itse on korkeusmallin.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="128"/>
+        <location filename="../algorithms/wetness.py" line="129"/>
         <source>Flow-initiation area [ha] (1–2 on till, 8–16 on sorted sediments)</source>
         <translation>Uoman alkamisala [ha] (1–2 moreenilla, 8–16 lajittuneilla maalajeilla)</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="132"/>
+        <location filename="../algorithms/wetness.py" line="133"/>
         <source>Water polygons (lakes, rivers): DTW 0</source>
         <translation>Vesialueiden polygonit (järvet, joet): DTW 0</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="135"/>
+        <location filename="../algorithms/wetness.py" line="136"/>
         <source>Depth to water of dry ground [m] (natural moisture from here on)</source>
         <translation>Kuivan maan syvyys veteen [m] (tästä alkaen luontainen kosteus)</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="139"/>
+        <location filename="../algorithms/wetness.py" line="140"/>
         <source>Drainage state table (CSV; default: shipped Metsäkeskus table)</source>
         <translation>Ojitustilannetaulukko (CSV; oletus: mukana tuleva Metsäkeskuksen taulukko)</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="155"/>
+        <location filename="../algorithms/wetness.py" line="156"/>
         <source>DRAINAGE_TABLE: {0}</source>
         <translation>DRAINAGE_TABLE: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="181"/>
+        <location filename="../algorithms/wetness.py" line="182"/>
         <source>STREAM_AREA_HA = {0:g} ha is outside the usual {1:g} … {2:g} ha (published values 1–16 ha): check the unit (hectares).</source>
         <translation>STREAM_AREA_HA = {0:g} ha on tavallisen välin {1:g} … {2:g} ha ulkopuolella (julkaistut arvot 1–16 ha): tarkista yksikkö (hehtaarit).</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="183"/>
+        <location filename="../algorithms/wetness.py" line="184"/>
         <source>Reading the DEM and the water polygons</source>
         <translation>Korkeusmallin ja vesialueiden lukeminen</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="185"/>
+        <location filename="../algorithms/wetness.py" line="186"/>
         <source>Slope, depressions, D8 flow, streams and depth to water</source>
         <translation>Kaltevuus, painanteet, D8-virtaus, uomat ja syvyys veteen</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="193"/>
+        <location filename="../algorithms/wetness.py" line="194"/>
         <source>Soil water content from the depth to water</source>
         <translation>Maan vesipitoisuus syvyydestä veteen</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="201"/>
+        <location filename="../algorithms/wetness.py" line="202"/>
         <source>OUTPUT_MOISTURE needs soil (SOIL or SOIL_VECTOR): not written.</source>
         <translation>OUTPUT_MOISTURE tarvitsee maalajin (SOIL tai SOIL_VECTOR): ei kirjoitettu.</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="203"/>
+        <location filename="../algorithms/wetness.py" line="204"/>
         <source>Writing the rasters</source>
         <translation>Rasterien kirjoittaminen</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="218"/>
+        <location filename="../algorithms/wetness.py" line="219"/>
         <source>Grid: {0} × {1} cells of {2:g} × {3:g} m; streams from {4:g} ha = {5:.0f} cells.</source>
         <translation>Hila: {0} × {1} solua, solukoko {2:g} × {3:g} m; uomat alkaen {4:g} ha = {5:.0f} solua.</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="237"/>
+        <location filename="../algorithms/wetness.py" line="238"/>
         <source>{0} stream cells ({1:.2f} % of the cells with data); {2:.2f} % of the cells lie in filled depressions.</source>
         <translation>{0} uomasolua ({1:.2f} % soluista, joilla on arvo); {2:.2f} % soluista on täytetyissä painanteissa.</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="241"/>
+        <location filename="../algorithms/wetness.py" line="242"/>
         <source>No cell reaches STREAM_AREA_HA = {0:g} ha: the DTW is measured from nothing (all nodata). Lower STREAM_AREA_HA or give WATER.</source>
         <translation>Yksikään solu ei saavuta arvoa STREAM_AREA_HA = {0:g} ha: DTW:tä ei voi mitata mistään (kaikki nodata). Pienennä STREAM_AREA_HA tai anna WATER.</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="253"/>
-        <source>{0}: soil code(s) not in the soil table {1}: {2}. Add them to a copy of soils.csv and give it as SOIL_TABLE, or check SOIL_CODE_LIST.</source>
-        <translation>{0}: maalajikoodeja puuttuu maalajitaulukosta {1}: {2}. Lisää ne soils.csv-tiedoston kopioon ja anna se SOIL_TABLE-syötteenä, tai tarkista SOIL_CODE_LIST.</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/wetness.py" line="262"/>
+        <location filename="../algorithms/wetness.py" line="261"/>
         <source>{0}: drainage state code(s) {1} in the field '{2}' are not in {3}.</source>
         <translation>{0}: kentän '{2}' ojitustilannekoodeja {1} ei ole taulukossa {3}.</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="295"/>
+        <location filename="../algorithms/wetness.py" line="294"/>
         <source>SOIL_VECTOR has a '{0}' field: the drainage state moves the DTW of the moisture.</source>
         <translation>SOIL_VECTOR-tasolla on kenttä '{0}': ojitustilanne siirtää kosteuden DTW:tä.</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="298"/>
+        <location filename="../algorithms/wetness.py" line="297"/>
         <source>SOIL_VECTOR: non-numeric drainage states: {0}</source>
         <translation>SOIL_VECTOR: ojitustilanteita, jotka eivät ole lukuja: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="299"/>
+        <location filename="../algorithms/wetness.py" line="298"/>
         <source>SOIL_VECTOR: no polygon with a drainage state.</source>
         <translation>SOIL_VECTOR: yhdelläkään polygonilla ei ole ojitustilannetta.</translation>
     </message>
@@ -2800,6 +2797,14 @@
         <location filename="../model/reasons.py" line="30"/>
         <source>machine too wide or high for passage</source>
         <translation>kone liian leveä tai korkea läpikulkuun</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;Segments&lt;/b&gt; (OUTPUT_SEGMENTS, optional): each route cut into stretches of one dominant force (the largest of |F_G|, rolling, obstacle and snow; without COMPONENTS: slope against F_b, called terrain) and one slope band (cut at −15°, −5°, 5°, 15°); stretches shorter than 50 m join the one before. Fields: route_id (the route's feature), from_m, to_m, length_m (horizontal), slope_deg (mean, signed), lateral_deg (largest), f_slope_kn, f_rolling_kn, f_obstacle_kn, f_snow_kn (means weighted by surface length; F_b split by the COMPONENTS raster of the cost surface, empty without it), f_total_kn = energy / surface length, energy_kj, time_s, speed_m_s, nearest_limit (lateral or power, eq 2.11) and limit_margin (1 − value / limit, 0 = at the limit), dominant, floor_share (share of the length where the floor F_min binds: there f_total exceeds the sum of the forces, elsewhere it equals it) and f_terrain_kn (F_b). The segments' energies and times add up to the route's.&lt;/p&gt;</source>
+        <translation type="obsolete">&lt;p&gt;&lt;b&gt;Osuudet&lt;/b&gt; (OUTPUT_SEGMENTS, valinnainen): kukin reitti jaettuna osuuksiin, joilla on yksi hallitseva voima (suurin arvoista |F_G|, vierintä, esteet ja lumi; ilman COMPONENTS-rasteria: kaltevuus F_b:tä vastaan, nimellä terrain) ja yksi kaltevuusluokka (rajat −15°, −5°, 5°, 15°); alle 50 m:n osuudet liitetään edelliseen. Kentät: route_id (reitin kohde), from_m, to_m, length_m (vaakasuora), slope_deg (keskiarvo, etumerkillinen), lateral_deg (suurin), f_slope_kn, f_rolling_kn, f_obstacle_kn, f_snow_kn (pintapituudella painotetut keskiarvot; F_b jaettuna kustannuspinnan COMPONENTS-rasterin mukaan, tyhjä ilman sitä), f_total_kn = energia / pintapituus, energy_kj, time_s, speed_m_s, nearest_limit (lateral tai power, yhtälö 2.11) ja limit_margin (1 − arvo / raja, 0 = rajalla), dominant, floor_share (pituuden osuus, jolla alaraja F_min määrää: siellä f_total ylittää voimien summan, muualla se on yhtä suuri) ja f_terrain_kn (F_b). Osuuksien energiat ja ajat summautuvat reitin arvoiksi.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>{0}: soil code(s) not in the soil table {1}: {2}. Add them to a copy of soils.csv and give it as SOIL_TABLE, or check SOIL_CODE_LIST.</source>
+        <translation type="obsolete">{0}: maalajikoodeja puuttuu maalajitaulukosta {1}: {2}. Lisää ne soils.csv-tiedoston kopioon ja anna se SOIL_TABLE-syötteenä, tai tarkista SOIL_CODE_LIST.</translation>
     </message>
     <message>
         <source>&lt;p&gt;The cheapest route of the machine across the terrain (§7): every move to one of the 8 neighbours (or 16 with knight moves) is priced in its direction of travel. For a move a→b: surface distance &lt;b&gt;s = √(h² + Δz²)&lt;/b&gt; [m]; along-move slope α → slope resistance &lt;b&gt;F_G = μ_G(α)·W&lt;/b&gt; (table 3.1, gentle downhill expulsive) [kN]; &lt;b&gt;F = F_G + ½(F_b(a) + F_b(b))&lt;/b&gt;, at least F_min = 0.015·W (paved road) [kN]; &lt;b&gt;energy = s·F&lt;/b&gt; [kJ] or &lt;b&gt;time = s / v&lt;/b&gt; [s] with v = min(v_max, P_net/F) [m/s]; both multiplied by the mean coefficient of disadvantage of a and b (≥ 0.1).&lt;/p&gt;&lt;p&gt;&lt;b&gt;No-go moves&lt;/b&gt;: a lateral inclination across the move above the limit (default 8.5°) at a or at b; P_net/F below 0.1 m/s (eq 2.11); a no-go cell (resistance nodata, DEM nodata, forbidden disadvantage) at a, at b, or — for diagonal and knight moves — in a cell the move passes, so a forbidden line is never jumped.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Inputs&lt;/b&gt;: DEM in a projected CRS (metres; a geographic DEM is refused); RESISTANCE = the Cost surface output F_b [kN], nodata = no-go; optional DISADVANTAGE raster (Cost surface diagnostic, nodata = forbidden). Rasters are aligned to the DEM grid with GDAL (nearest). Start and end points in any CRS are reprojected.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Routes&lt;/b&gt;: each start gets the cheapest route to any end (one exact search from all ends over the reversed moves), or with &lt;i&gt;route to every end&lt;/i&gt; one route per start and end. OUTPUT_ROUTES attributes: start_id, end_id (feature ids), cost (kJ or s, with disadvantage), length_m (horizontal), surface_length_m, energy_kj (Σ s·F), time_s (Σ s/v), max_slope_deg (largest |α|), max_lateral_deg, mean_speed_m_s (surface length / time), status (ok/error) and message (why a start has no route: outside the DEM, on nodata, in a no-go cell, or no route possible).&lt;/p&gt;&lt;p&gt;&lt;b&gt;Rasters&lt;/b&gt;: OUTPUT_ACCUMULATED = cost of the cheapest route from each cell to the nearest end (nodata where no route); OUTPUT_BACKLINK = direction code of the first move of that route (0 E, 1 NE, 2 N, 3 NW, 4 W, 5 SW, 6 S, 7 SE; knight moves 8 ENE, 9 NNE, 10 NNW, 11 WNW, 12 WSW, 13 SSW, 14 SSE, 15 ESE; −1 at the ends and where no route).&lt;/p&gt;</source>
