@@ -36,7 +36,8 @@ from ..slope import lateral_inclination_deg, slope_resistance_coeff
 from .surface import CODE_OF_OFFSET, LOAD_STATES, RouteSurface, crossed_cells, direction_offsets, move_geometry
 
 __all__ = ["MoveCoefficients", "LOAD_STATES", "terrain_speed_m_s", "move_cost_scalar", "slope_force_kn",
-           "move_force_kn", "move_speed_m_s", "power_ok", "evaluate_moves", "move_cost_grid", "path_moves",
+           "move_force_kn", "move_speed_m_s", "power_ok", "evaluate_moves", "move_cost_grid", "move_cost_rows",
+           "path_moves",
            "route_statistics"]
 
 
@@ -282,15 +283,62 @@ def evaluate_moves(surface: RouteSurface, rows, cols, dirs) -> dict:
     }
 
 
-def move_cost_grid(surface: RouteSurface, direction: int, block_rows: int = 512) -> np.ndarray:
+def _shifted(a: np.ndarray, r0: int, r1: int, dr: int, dc: int, fill) -> np.ndarray:
+    """``out[i, j] = a[r0 + i + dr, j + dc]`` for rows r0:r1 and every column, ``fill`` off the grid."""
+    nr, nc = a.shape
+    out = np.full((r1 - r0, nc), fill, dtype=a.dtype)
+    s0, s1 = max(r0 + dr, 0), min(r1 + dr, nr)
+    c0, c1 = max(dc, 0), min(nc + dc, nc)
+    if s1 > s0 and c1 > c0:
+        out[s0 - r0 - dr:s1 - r0 - dr, c0 - dc:c1 - dc] = a[s0:s1, c0:c1]
+    return out
+
+
+def move_cost_rows(surface: RouteSurface, direction: int, r0: int, r1: int) -> np.ndarray:
+    """Cost of the move from every cell of rows r0:r1 in one direction (2-D float64, inf = no-go
+    or off the grid): :func:`evaluate_moves`' ``cost`` on the grid, from shifted slices of the
+    rasters instead of gathers (the same pieces — :func:`move_force_kn`, :func:`power_ok`,
+    :func:`move_speed_m_s`, the lateral inclination — on the same values, so the same numbers;
+    tests/unit/test_route_moves.py holds them equal).  The scipy engine's graph."""
+    s_ = surface
+    nr, nc = s_.shape
+    coef = MoveCoefficients.of_surface(s_)
+    dr, dc = (int(x) for x in direction_offsets(s_.neighbours)[direction])
+    h, mx, my = move_geometry(s_.neighbours, s_.cellsize_x, s_.cellsize_y)[direction, :3]
+    rows = slice(r0, r1)
+    za, zb = s_.dem[rows], _shifted(s_.dem, r0, r1, dr, dc, 0.0)
+    blocked = s_.blocked[rows] | _shifted(s_.blocked, r0, r1, dr, dc, True)  # off the grid: blocked
+    cross = crossed_cells(s_.neighbours)[direction]
+    if cross[0]:
+        blocked |= _shifted(s_.blocked, r0, r1, int(cross[1]), int(cross[2]), True)
+        blocked |= _shifted(s_.blocked, r0, r1, int(cross[3]), int(cross[4]), True)
+    go = ~blocked
+    if s_.lateral_limit_deg < 90.0:  # (a lateral inclination is at most 90°)
+        for gx, gy in ((s_.dz_dx[rows], s_.dz_dy[rows]), (_shifted(s_.dz_dx, r0, r1, dr, dc, 0.0),
+                                                          _shifted(s_.dz_dy, r0, r1, dr, dc, 0.0))):
+            go &= lateral_inclination_deg(gx, gy, mx, my) <= s_.lateral_limit_deg
+    dz = zb - za
+    surf_len = np.sqrt(h * h + dz * dz)
+    alpha = np.degrees(np.arctan2(dz, h))
+    fb_mean = 0.5 * (s_.resistance_kn[rows] + _shifted(s_.resistance_kn, r0, r1, dr, dc, 0.0))
+    force = move_force_kn(alpha, fb_mean, coef)
+    go &= power_ok(force, coef)
+    k = np.maximum(0.5 * (s_.disadvantage[rows] + _shifted(s_.disadvantage, r0, r1, dr, dc, 1.0)),
+                   s_.params.disadvantage_min)
+    if s_.cost == "energy":
+        base = surf_len * force
+    else:
+        base = surf_len / move_speed_m_s(force, dz / h, fb_mean, coef)
+    return np.where(go, base * k, np.inf)
+
+
+def move_cost_grid(surface: RouteSurface, direction: int, block_rows: int = 256) -> np.ndarray:
     """Cost of the move from every cell in one direction (2-D float64, inf = no-go / off grid)."""
     nr, nc = surface.shape
     out = np.empty((nr, nc), dtype=float)
-    cols = np.arange(nc)
     for r0 in range(0, nr, block_rows):
         r1 = min(nr, r0 + block_rows)
-        rr, cc = np.meshgrid(np.arange(r0, r1), cols, indexing="ij")
-        out[r0:r1] = evaluate_moves(surface, rr, cc, direction)["cost"]
+        out[r0:r1] = move_cost_rows(surface, direction, r0, r1)
     return out
 
 

@@ -22,8 +22,8 @@ import numpy as np
 
 from .. import timing
 from . import _numba_kernels as nk
-from .moves import MoveCoefficients, kernel_geometry, move_cost_grid
-from .surface import CODE_OF_OFFSET, OFFSETS, RouteSurface, crossed_cells, direction_offsets, plain_pages_call
+from .moves import MoveCoefficients, _shifted, kernel_geometry, move_cost_grid
+from .surface import OFFSETS, RouteSurface, crossed_cells, direction_offsets, plain_pages_call
 
 __all__ = ["ENGINES", "Accumulation", "SearchCancelled", "ProgressCallback", "accumulate", "trace_path",
            "backlink_degrees", "numba_available"]
@@ -310,11 +310,14 @@ def _accumulate_numba(s: RouteSurface, src, reverse, targets, limit, table, prog
 
 
 def _csr_graph(s: RouteSurface, reverse: bool, progress: Progress):
-    """Fixed-slot CSR (K slots per node, no COO sort): row = node, slot d = direction d.
+    """Fixed-slot CSR (K slots per node, built in place: indptr = K·i, int32 indices, no COO sort):
+    row = node, slot d = direction d.
 
     Forward: slot d of a holds a→a+off[d].  Reverse: slot d of b holds the edge to
     a = b − off[d] weighted with the travel cost of a→b.  Missing neighbours point to the
-    node itself with weight inf (never relaxes).
+    node itself with weight inf (never relaxes).  The costs of a direction come from
+    :func:`move_cost_grid` (row blocks of shifted slices); each slot column is written
+    from one direction's grid, so the temporaries are a few grids, not the graph again.
     """
     from scipy.sparse import csr_matrix
 
@@ -322,27 +325,27 @@ def _csr_graph(s: RouteSurface, reverse: bool, progress: Progress):
     n = nr * nc
     k = s.neighbours
     offs = direction_offsets(k)
+    itype = np.int32 if n * k < 2**31 else np.int64
     data = np.empty((n, k), dtype=float)
-    indices = np.empty((n, k), dtype=np.int32)
-    rr, cc = np.divmod(np.arange(n, dtype=np.int64), nc)
+    indices = np.empty((n, k), dtype=itype)
+    node = np.arange(n, dtype=itype).reshape(nr, nc)
     for d in range(k):
-        grid = move_cost_grid(s, d).ravel()
-        sign = -1 if reverse else 1
-        r2 = rr + sign * offs[d, 0]
-        c2 = cc + sign * offs[d, 1]
-        inside = (r2 >= 0) & (r2 < nr) & (c2 >= 0) & (c2 < nc)
-        other = np.where(inside, r2 * nc + c2, np.arange(n))
-        indices[:, d] = other
-        if reverse:
-            data[:, d] = np.where(inside, grid[np.where(inside, other, 0)], np.inf)
+        dr, dc = int(offs[d, 0]), int(offs[d, 1])
+        grid = move_cost_grid(s, d)
+        if reverse:  # slot d of b: a = b − off[d], weight cost(a → b) = grid[a]
+            data[:, d] = _shifted(grid, 0, nr, -dr, -dc, np.inf).ravel()
+            other = _shifted(node, 0, nr, -dr, -dc, -1)
         else:
-            data[:, d] = np.where(inside, grid, np.inf)
+            data[:, d] = grid.ravel()
+            other = _shifted(node, 0, nr, dr, dc, -1)
         del grid
+        np.copyto(other, node, where=other < 0)  # off the grid: the node itself (weight inf)
+        indices[:, d] = other.ravel()
+        del other
         progress((d + 1) / k)
-    indptr = np.arange(0, n * k + 1, k, dtype=np.int64)
-    if n * k < 2**31:
-        indptr = indptr.astype(np.int32)
-    return csr_matrix((data.ravel(), indices.ravel(), indptr), shape=(n, n))
+    indptr = np.arange(0, n * k + 1, k, dtype=itype)
+    graph = csr_matrix((data.reshape(-1), indices.reshape(-1), indptr), shape=(n, n), copy=False)
+    return graph
 
 
 def _accumulate_scipy(s: RouteSurface, src, reverse, limit, progress: Progress):
@@ -355,18 +358,31 @@ def _accumulate_scipy(s: RouteSurface, src, reverse, limit, progress: Progress):
         dist, pred, _ = dijkstra(graph, directed=True, indices=src, return_predecessors=True,
                                  min_only=True, limit=limit)
     del graph
-    n = nr * nc
-    back = np.full(n, -1, dtype=np.int8)
-    has = pred >= 0
-    node = np.nonzero(has)[0]
-    p = pred[has].astype(np.int64)
-    r, c = np.divmod(node, nc)
-    pr, pc = np.divmod(p, nc)
-    dr, dc = (pr - r, pc - c) if reverse else (r - pr, c - pc)
-    back[node] = CODE_OF_OFFSET[dr + 2, dc + 2]
-    dist = np.where(np.isfinite(dist) & (dist <= limit), dist, np.inf)
-    back[~np.isfinite(dist)] = -1
-    return dist.reshape(nr, nc), back.reshape(nr, nc), int(np.isfinite(dist).sum())
+    with timing.phase("scipy backlink"):
+        back = _backlink_of_predecessors(pred, nc, s.neighbours, reverse)
+        del pred
+        unreached = ~(dist <= limit)  # inf, NaN and above the limit
+        dist[unreached] = np.inf
+        back[unreached] = -1
+        settled = int(dist.size - np.count_nonzero(unreached))
+    return dist.reshape(nr, nc), back.reshape(nr, nc), settled
+
+
+def _backlink_of_predecessors(pred, nc: int, neighbours: int, reverse: bool, chunk: int = 1 << 20):
+    """Direction codes (int8, −1 without predecessor) from scipy's predecessor indices, by chunks:
+    the flat step node − pred (forward) or pred − node (reverse) is the flat offset of a move."""
+    offs = direction_offsets(neighbours)
+    flat = offs[:, 0] * nc + offs[:, 1]
+    order = np.argsort(flat)
+    keys, codes = flat[order], order.astype(np.int8)
+    back = np.full(pred.size, -1, dtype=np.int8)
+    for i0 in range(0, pred.size, chunk):
+        p = pred[i0:i0 + chunk].astype(np.int64)
+        has = p >= 0
+        step = (p - np.arange(i0, i0 + p.size)) if reverse else (np.arange(i0, i0 + p.size) - p)
+        at = np.clip(np.searchsorted(keys, step), 0, keys.size - 1)
+        back[i0:i0 + p.size] = np.where(has, codes[at], -1)
+    return back
 
 
 @plain_pages_call

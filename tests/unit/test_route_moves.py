@@ -136,3 +136,26 @@ def test_driving_speed_falls_with_grade_and_resistance_and_loaded_is_slower():
     empty = M.MoveCoefficients(300.0, 75.0, 4.5, 5.0, True, load_state="empty")
     g = np.linspace(-0.4, 0.4, 9)
     assert np.all(loaded.terrain_speed(g, 40.0) < empty.terrain_speed(g, 40.0))
+
+
+@pytest.mark.parametrize("nb", [8, 16])
+@pytest.mark.parametrize("cost", ["energy", "time"])
+@pytest.mark.parametrize("lateral", [12.0, 90.0])
+def test_grid_costs_of_the_scipy_graph_are_evaluate_moves_bit_for_bit(nb, cost, lateral):
+    """move_cost_grid (shifted slices, the scipy engine's graph) = evaluate_moves' cost (gathers) exactly,
+    edges, blocked cells, crossed cells and the disadvantage included."""
+    rng = np.random.default_rng(5)
+    z = np.cumsum(rng.normal(0, 1.5, (23, 19)), axis=1)
+    z[7, 7] = np.nan
+    fb = rng.uniform(2.0, 80.0, z.shape)
+    fb[3:12, 9] = np.inf
+    k = rng.uniform(1.0, 2.0, z.shape)
+    k[15, 2:6] = np.inf
+    s = R.prepare_surface(z, fb, (7.5, 10.0), weight_kn=300.0, net_power_kw=75.0, neighbours=nb, cost=cost,
+                          lateral_limit_deg=lateral, disadvantage=k)
+    rr, cc = np.divmod(np.arange(z.size), z.shape[1])
+    for d in range(nb):
+        ref = R.evaluate_moves(s, rr, cc, d)["cost"].reshape(z.shape)
+        got = M.move_cost_grid(s, d, block_rows=5)
+        np.testing.assert_array_equal(got, ref)
+        assert np.isinf(got).any() and np.isfinite(got).any()
