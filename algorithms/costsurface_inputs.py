@@ -5,6 +5,9 @@ shared with the risk map)."""
 from __future__ import annotations
 
 import math
+import os
+from concurrent.futures import ThreadPoolExecutor
+from functools import partial
 
 import numpy as np
 from qgis.core import (
@@ -37,6 +40,18 @@ from .costsurface_params import (
 )
 from .soil_params import SOIL, SOIL_VECTOR, soil_codes_on_grid
 from .vector_io import vector_source, write_value_polygons
+
+
+def _rasterize_all(calls):
+    """Run the GDAL rasterizations ``calls`` (name → callable → path) side by side on the cores (GDAL releases
+    the GIL; each call has its own datasets); name → path, the first error raised."""
+    if len(calls) <= 1:
+        return {name: call() for name, call in calls.items()}
+    # GDAL's exception switch is global: on here for the whole pool, so no call turns it off for another
+    with rio._gdal_exceptions(), ThreadPoolExecutor(max_workers=min(len(calls), max(1, os.cpu_count() or 1)),
+                                                    thread_name_prefix="tm-rasterize") as pool:
+        futures = {name: pool.submit(call) for name, call in calls.items()}
+        return {name: f.result() for name, f in futures.items()}
 
 
 class CostSurfaceInputs:
@@ -80,18 +95,20 @@ class CostSurfaceInputs:
                 constants[name] = self.parameterAsDouble(parameters, const, context)
             else:
                 constants[name] = np.nan if default is None else default
+        burn = {}  # input → the rasterize_polygons call (the features are read here, in this thread)
         if self.is_set(parameters, WATER):
             path = self._write_polygons(parameters, WATER, context, workdir, lambda f: 1.0)
-            inputs["water"] = rio.rasterize_polygons(path, grid, burn=1, dtype="uint8", workdir=workdir)
+            burn["water"] = partial(rio.rasterize_polygons, path, grid, burn=1, dtype="uint8", workdir=workdir)
         if self.is_set(parameters, DISADVANTAGE):
             path = self._write_disadvantage(parameters, context, workdir, run.feedback)
-            inputs["disadvantage"] = rio.rasterize_polygons(path, grid, field="value", init=1.0,
-                                                            dtype="float32", workdir=workdir)
+            burn["disadvantage"] = partial(rio.rasterize_polygons, path, grid, field="value", init=1.0,
+                                           dtype="float32", workdir=workdir)
         if self.is_set(parameters, CLEARANCE):
             path = self._write_clearance(parameters, context, workdir, req.machine, run.feedback)
             if path:
-                inputs["clearance"] = rio.rasterize_polygons(path, grid, burn=1, dtype="uint8",
-                                                             all_touched=True, workdir=workdir)
+                burn["clearance"] = partial(rio.rasterize_polygons, path, grid, burn=1, dtype="uint8",
+                                            all_touched=True, workdir=workdir)
+        inputs.update(_rasterize_all(burn))
         return inputs, constants, ranges, range_sources
 
     def _soil_parameter(self, parameters) -> str:
