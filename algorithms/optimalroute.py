@@ -198,6 +198,8 @@ class OptimalRouteAlgorithm(PipelineAlgorithm):
                 with timing.phase("prepare surface (heights, F_b, gradients)"):
                     surface = rc.route_surface(self, req.machine, summary, rasters, req.neighbours, req.cost_kind,
                                                req.lateral_limit_deg)
+                # the surface holds its own copies: free the read arrays (F_b only when COMPONENTS is not set)
+                rasters = rasters._replace(z=None, fb=rasters.fb if self.is_set(p, rx.COMPONENTS) else None)
         with run.step(tr("Start and end points on the grid"), 10, 12):
             for _fid, cell, problem in ends:  # start problems are reported with their route
                 why = problem or surface.cell_problem(*cell)
@@ -341,28 +343,31 @@ class OptimalRouteAlgorithm(PipelineAlgorithm):
         return dest, written
 
     def _write_rasters(self, run, req: RouteRequest, acc, surface, grid) -> None:
-        """The accumulated cost (cost from each cell to the nearest end) and backlink rasters."""
-        if acc is not None:
-            cost = np.where(np.isfinite(acc.cost), acc.cost, np.nan)
-            back = acc.backlink.astype(np.int16)
-        else:
-            cost = np.full(surface.shape, np.nan)
-            back = np.full(surface.shape, BACKLINK_NODATA, np.int16)
-
-        def block(arrays, masks, win):
-            sl = slice(win.row_off, win.row_off + win.n_rows)
-            return {OUTPUT_ACCUMULATED: cost[sl], OUTPUT_BACKLINK: back[sl]}
-
+        """The accumulated cost (cost from each cell to the nearest end) and backlink rasters, block by
+        block from the search's arrays (no whole-grid copies; the range of the costs from the blocks)."""
         outputs = {k: v for k, v in run.raster_specs().items() if k in (OUTPUT_ACCUMULATED, OUTPUT_BACKLINK)}
         if not outputs:
             return
         if OUTPUT_ACCUMULATED in outputs:
             outputs[OUTPUT_ACCUMULATED] = replace(outputs[OUTPUT_ACCUMULATED], descriptions=(f"{req.cost_kind} cost",))
+        lo, hi = [np.inf], [-np.inf]
+
+        def block(arrays, masks, win):
+            sl = slice(win.row_off, win.row_off + win.n_rows)
+            if acc is None:
+                return {OUTPUT_ACCUMULATED: np.full((win.n_rows, grid.xsize), np.nan),
+                        OUTPUT_BACKLINK: np.full((win.n_rows, grid.xsize), BACKLINK_NODATA, np.int16)}
+            cost = acc.cost[sl]
+            finite = np.isfinite(cost)
+            if finite.any():
+                lo[0] = min(lo[0], float(np.min(cost, where=finite, initial=np.inf)))
+                hi[0] = max(hi[0], float(np.max(cost, where=finite, initial=-np.inf)))
+            return {OUTPUT_ACCUMULATED: np.where(finite, cost, np.nan), OUTPUT_BACKLINK: acc.backlink[sl]}
+
         run.written.update(rio.process_blocks({}, outputs, block, grid, feedback=run.feedback,
                                               progress_range=run.span))
-        finite = cost[np.isfinite(cost)]
-        if finite.size:
-            run.ranges[OUTPUT_ACCUMULATED] = (float(finite.min()), float(finite.max()))
+        if lo[0] <= hi[0]:
+            run.ranges[OUTPUT_ACCUMULATED] = (lo[0], hi[0])
 
     @staticmethod
     def _search(run, surface, start_cells, end_cells, every, want_rasters):

@@ -46,14 +46,21 @@ RING_CELLS = 2
 # ------------------------------------------------------------------------------ raster values
 
 
+def _float_with(values, nodata, fill) -> np.ndarray:
+    """``values`` as a new float64 array with ``fill`` where ``nodata`` (one whole-grid array, not two)."""
+    out = np.array(values, dtype=float)
+    np.copyto(out, fill, where=nodata)
+    return out
+
+
 def heights(values, nodata) -> np.ndarray:
     """DEM heights as the route surface takes them [m]: float, NaN where nodata."""
-    return np.where(nodata, np.nan, values.astype(float))
+    return _float_with(values, nodata, np.nan)
 
 
 def resistance(values, nodata) -> np.ndarray:
     """F_b as the route surface takes it [kN]: float, inf (no-go) where nodata."""
-    return np.where(nodata, np.inf, values.astype(float))
+    return _float_with(values, nodata, np.inf)
 
 
 def risk_masked(fb, p_values, p_nodata, max_p_nogo: float):
@@ -65,7 +72,7 @@ def risk_masked(fb, p_values, p_nodata, max_p_nogo: float):
 
 def disadvantage(values, nodata) -> np.ndarray:
     """The coefficient of disadvantage as the route surface takes it: float, inf (forbidden) where nodata."""
-    return np.where(nodata, np.inf, values.astype(float))
+    return _float_with(values, nodata, np.inf)
 
 
 # ------------------------------------------------------------------------------ tiles

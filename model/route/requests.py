@@ -225,7 +225,7 @@ def route_point_to_point(surface, start, end, *, engine: str = "auto",
             box = (0, nr, 0, nc)  # more than half the grid: search it all at once
         whole = box == (0, nr, 0, nc)
         r0, c0 = box[0], box[2]
-        with timing.phase("window cut"):
+        with timing.phase("prepare windows (heights, F_b, gradients of each window)"):
             if windowed:
                 sub = surface.window(*box)
             else:
