@@ -111,17 +111,18 @@ def stands_help() -> str:
         "empty + loaded [s], empty_energy_kj and loaded_energy_kj [kJ]; OUTPUT_ROUTES has one line per "
         "leg, its <code>leg</code> field says empty or loaded. A stand that is reachable empty but not "
         "loaded is reported so (reachable = no, its empty leg from the nearest road cell).</p>"
+    ) + tr(
         "<p><b>Region scale: tiles and a Dask cluster</b> (advanced): with TILE_SIZE_M &gt; 0 or a "
         "DASK_SCHEDULER the stands are routed in tiles of TILE_SIZE_M [m] (0: automatic, 4 × "
         "MAX_FORWARDING_M), grouped by the tile of their haulage centre's cell; each tile is routed in a window "
         "of the tile and a halo of MAX_FORWARDING_M [m] (default 2000 m) around it, from the road cells in the "
         "window, and the tiles run in this process or on the Dask cluster of DASK_SCHEDULER (empty: in "
         "process; local:N: N local worker processes; tcp://HOST:PORT: an existing scheduler; see "
-        "docs/cluster.md). A stand's result is then the single-machine run's whenever its best route stays "
-        "in the window, which is proved per stand: no route that leaves the window can be cheaper. A stand "
-        "for which that cannot be proved keeps the best route inside its window but is <b>flagged</b>: "
-        "OUTPUT_STANDS has the field <code>halo_exceeded</code> (1 = the best route may leave the halo: "
-        "increase MAX_FORWARDING_M; 0 = exact), and the log counts them. Without TILE_SIZE_M and "
+        "docs/cluster.md). A stand's result is the single-machine run's whenever the window proves that no "
+        "route leaving it can be cheaper (reaching the window's border costs at least the stand's route to "
+        "the road). A stand for which that cannot be proved keeps the best route inside its window but is "
+        "<b>flagged</b>: OUTPUT_STANDS has the field <code>halo_exceeded</code> (1 = the best route may leave "
+        "the halo: increase MAX_FORWARDING_M; 0 = exact), and the log counts them. Without TILE_SIZE_M and "
         "DASK_SCHEDULER one search covers the whole grid, as before, and there is no such field.</p>"
     ) + risk_help() + rx.segments_help() + tr("<p>In Stands to road a segment's route_id is the position of its "
                                               "route in OUTPUT_ROUTES (1, 2, …).</p>") + tr(
@@ -171,7 +172,7 @@ class StandsParameters:
             OUTPUT_LANDINGS, tr("Landings"), QgsProcessing.TypeVectorPoint))
         rx.add_segment_parameters(self)
         self.add_parameter(QgsProcessingParameterNumber(
-            MAX_FORWARDING_M, tr("Halo of a tile: the longest forwarding route a tile proves [m] (with TILE_SIZE_M or "
+            MAX_FORWARDING_M, tr("Halo around each tile: the window a tile is routed in [m] (with TILE_SIZE_M or "
                                  "DASK_SCHEDULER)"), QgsProcessingParameterNumber.Double,
             defaultValue=DEFAULT_MAX_FORWARDING_M, minValue=0.0), True)
         self.add_parameter(QgsProcessingParameterNumber(

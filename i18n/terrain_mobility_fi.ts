@@ -109,56 +109,57 @@
         <translation>Taso {0} on maantieteellisessä koordinaattijärjestelmässä ({1}, asteina). Maastoliikkuvuus tarvitsee metrit: projisoi taso ensin tasokoordinaatistoon, esimerkiksi ETRS-TM35FIN (EPSG:3067), valikosta Rasteri ▸ Projektiot ▸ Muunna (uudelleenprojisoi).</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="116"/>
+        <location filename="../algorithms/costsurface.py" line="114"/>
         <source>cost surface,friction,resistance,trafficability,soil,snow,frost,ice,no-go,bearing capacity</source>
         <translation>kustannuspinta,kitka,kulkuvastus,ajokelpoisuus,maalaji,lumi,routa,jää,kulkueste,kantavuus,cost surface,friction,resistance,trafficability,soil,snow,frost,ice,no-go,bearing capacity</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="126"/>
+        <location filename="../algorithms/costsurface.py" line="124"/>
         <source>Cost surface (horizontal resistance)</source>
         <translation>Kustannuspinta (vaakasuora kulkuvastus)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="157"/>
+        <location filename="../algorithms/costsurface.py" line="155"/>
         <location filename="../algorithms/trafficabilityrisk.py" line="163"/>
         <source>Reading the DEM grid</source>
         <translation>Korkeusmallin hilan luku</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="159"/>
+        <location filename="../algorithms/costsurface.py" line="157"/>
         <location filename="../algorithms/trafficabilityrisk.py" line="165"/>
         <source>Aligning the inputs to the DEM grid</source>
         <translation>Syötteiden sovitus korkeusmallin hilaan</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="161"/>
+        <location filename="../algorithms/costsurface.py" line="159"/>
         <source>Evaluating the cost surface block by block</source>
         <translation>Kustannuspinnan laskenta lohko kerrallaan</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="178"/>
+        <location filename="../algorithms/costsurface.py" line="176"/>
+        <location filename="../algorithms/standstoroad.py" line="162"/>
         <location filename="../algorithms/trafficabilityrisk.py" line="205"/>
         <source>DASK_SCHEDULER: {0}</source>
         <translation>DASK_SCHEDULER: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="182"/>
+        <location filename="../algorithms/costsurface.py" line="180"/>
         <location filename="../algorithms/trafficabilityrisk.py" line="209"/>
         <source>{0}: {1} must be between {2} and {3} {4}.</source>
         <translation>{0}: arvon {1} on oltava välillä {2} … {3} {4}.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="197"/>
+        <location filename="../algorithms/costsurface.py" line="196"/>
         <source>Reason {0} ({1}): {2} cells ({3:.1f} %)</source>
         <translation>Syy {0} ({1}): {2} solua ({3:.1f} %)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="200"/>
+        <location filename="../algorithms/costsurface.py" line="199"/>
         <source>F_min (paved road, 0.015·W) = {0:.2f} kN</source>
         <translation>F_min (päällystetty tie, 0,015·W) = {0:.2f} kN</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface.py" line="215"/>
+        <location filename="../algorithms/costsurface.py" line="214"/>
         <source>{0} covers {1:.1f} % of the DEM cells with heights; the other {2} cell(s) are nodata (reason 1).</source>
         <translation>{0} kattaa {1:.1f} % korkeusmallin soluista, joilla on korkeus; muut {2} solua ovat vailla arvoa (syy 1).</translation>
     </message>
@@ -169,8 +170,8 @@
     </message>
     <message>
         <location filename="../algorithms/costsurface_inputs.py" line="57"/>
-        <location filename="../algorithms/route_common.py" line="155"/>
-        <location filename="../algorithms/route_common.py" line="171"/>
+        <location filename="../algorithms/route_common.py" line="166"/>
+        <location filename="../algorithms/route_common.py" line="182"/>
         <source>DEM: {0}</source>
         <translation>Korkeusmalli: {0}</translation>
     </message>
@@ -297,7 +298,7 @@
     </message>
     <message>
         <location filename="../algorithms/costsurface_params.py" line="160"/>
-        <location filename="../algorithms/route_common.py" line="68"/>
+        <location filename="../algorithms/route_common.py" line="69"/>
         <location filename="../algorithms/wetness.py" line="128"/>
         <source>DEM (metres, projected CRS): defines the grid</source>
         <translation>Korkeusmalli (metrit, tasokoordinaatisto): määrää hilan</translation>
@@ -370,7 +371,7 @@
     </message>
     <message>
         <location filename="../algorithms/costsurface_params.py" line="215"/>
-        <location filename="../algorithms/route_common.py" line="174"/>
+        <location filename="../algorithms/route_common.py" line="185"/>
         <source>DEM: every cell is nodata; give a DEM with heights.</source>
         <translation>DEM: jokainen solu on vailla arvoa; anna korkeusmalli, jossa on korkeuksia.</translation>
     </message>
@@ -1222,9 +1223,10 @@
     </message>
     <message>
         <location filename="../algorithms/machine_params.py" line="208"/>
-        <location filename="../algorithms/pipeline.py" line="373"/>
-        <location filename="../algorithms/route_common.py" line="145"/>
-        <location filename="../algorithms/route_common.py" line="216"/>
+        <location filename="../algorithms/pipeline.py" line="378"/>
+        <location filename="../algorithms/route_common.py" line="147"/>
+        <location filename="../algorithms/route_common.py" line="156"/>
+        <location filename="../algorithms/route_common.py" line="227"/>
         <location filename="../algorithms/route_explain.py" line="150"/>
         <location filename="../algorithms/soil_params.py" line="154"/>
         <source>{0}: {1}</source>
@@ -1445,7 +1447,7 @@
     </message>
     <message>
         <location filename="../algorithms/optimalroute.py" line="177"/>
-        <location filename="../algorithms/standstoroad.py" line="129"/>
+        <location filename="../algorithms/standstoroad.py" line="214"/>
         <source>Reading the DEM and the resistance</source>
         <translation>Korkeusmallin ja vastuksen luku</translation>
     </message>
@@ -1562,132 +1564,132 @@
         <translation>lähtöpiste {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../algorithms/pipeline.py" line="165"/>
+        <location filename="../algorithms/pipeline.py" line="166"/>
         <source>{0}: {1:.2f} s</source>
         <translation>{0}: {1:.2f} s</translation>
     </message>
     <message>
-        <location filename="../algorithms/pipeline.py" line="236"/>
+        <location filename="../algorithms/pipeline.py" line="237"/>
         <source>{0}: '{1}' cannot be written as .{2}; this output is written as {3}. Give a file name ending in .{4}.</source>
         <translation>{0}: '{1}' ei voi kirjoittaa muodossa .{2}; tämä tulos kirjoitetaan muodossa {3}. Anna tiedostonimi, jonka pääte on .{4}.</translation>
     </message>
     <message>
-        <location filename="../algorithms/pipeline.py" line="240"/>
+        <location filename="../algorithms/pipeline.py" line="241"/>
         <source>{0}: '{1}' is a folder; give a file name.</source>
         <translation>{0}: '{1}' on kansio; anna tiedostonimi.</translation>
     </message>
     <message>
-        <location filename="../algorithms/pipeline.py" line="246"/>
+        <location filename="../algorithms/pipeline.py" line="247"/>
         <source>{0}: cannot write '{1}': the folder {2} is not writable. Choose another folder.</source>
         <translation>{0}: tiedostoa '{1}' ei voi kirjoittaa: kansioon {2} ei voi kirjoittaa. Valitse toinen kansio.</translation>
     </message>
     <message>
-        <location filename="../algorithms/pipeline.py" line="354"/>
+        <location filename="../algorithms/pipeline.py" line="359"/>
         <source>Canceled: no output written.</source>
         <translation>Keskeytetty: tuloksia ei kirjoitettu.</translation>
     </message>
     <message>
-        <location filename="../algorithms/pipeline.py" line="372"/>
+        <location filename="../algorithms/pipeline.py" line="377"/>
         <source>{0} (item {1})</source>
         <translation>{0} (kohta {1})</translation>
     </message>
     <message>
-        <location filename="../algorithms/pipeline.py" line="380"/>
+        <location filename="../algorithms/pipeline.py" line="385"/>
         <source>{0} is outside the accepted range ({1} … {2}).</source>
         <translation>{0} on sallitun välin ({1} … {2}) ulkopuolella.</translation>
     </message>
     <message>
-        <location filename="../algorithms/pipeline.py" line="382"/>
+        <location filename="../algorithms/pipeline.py" line="387"/>
         <source>{0} is not a finite number.</source>
         <translation>{0} ei ole äärellinen luku.</translation>
     </message>
     <message>
-        <location filename="../algorithms/pipeline.py" line="384"/>
+        <location filename="../algorithms/pipeline.py" line="389"/>
         <source>{0} is not a whole number.</source>
         <translation>{0} ei ole kokonaisluku.</translation>
     </message>
     <message>
-        <location filename="../algorithms/pipeline.py" line="386"/>
+        <location filename="../algorithms/pipeline.py" line="391"/>
         <source>code(s) {0} are not known.</source>
         <translation>koodeja {0} ei tunneta.</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="70"/>
+        <location filename="../algorithms/route_common.py" line="71"/>
         <source>Horizontal resistance F_b [kN] (Cost surface output; nodata = no-go)</source>
         <translation>Vaakasuora kulkuvastus F_b [kN] (Kustannuspinnan tulos; nodata = ajokelvoton)</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="76"/>
+        <location filename="../algorithms/route_common.py" line="77"/>
         <source>Probability of no-go P (Trafficability risk output, 0–1; nodata = no-go)</source>
         <translation>Kulkukelvottomuuden todennäköisyys P (Kulkukelpoisuusriski-tulos, 0–1; nodata = ei kuljettava)</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="78"/>
+        <location filename="../algorithms/route_common.py" line="79"/>
         <source>Highest P(no-go) a route may enter (with P_NOGO)</source>
         <translation>Suurin P(ei kuljettava), jolle reitti saa mennä (P_NOGO:n kanssa)</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="84"/>
+        <location filename="../algorithms/route_common.py" line="85"/>
         <source>&lt;p&gt;&lt;b&gt;Risk&lt;/b&gt;: with P_NOGO (the Trafficability risk output, 0–1) every cell whose probability of no-go is above MAX_P_NOGO (default 0.1), or nodata, is no-go: the routes keep to cells where the go is sure enough. The routes' attribute max_p_nogo is the largest P(no-go) on the route (empty without P_NOGO).&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Riski&lt;/b&gt;: kun P_NOGO (Kulkukelpoisuusriski-algoritmin tulos, 0–1) on annettu, jokainen solu, jonka kulkukelvottomuuden todennäköisyys on yli MAX_P_NOGO:n (oletus 0.1) tai joka on nodata, on kulkukelvoton: reitit pysyvät soluissa, joissa kulkukelpoisuus on riittävän varma. Reittien ominaisuus max_p_nogo on reitin suurin P(ei kuljettava) (tyhjä ilman P_NOGO:a).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="92"/>
+        <location filename="../algorithms/route_common.py" line="93"/>
         <source>Moves: 8 neighbours or 16 (with knight moves)</source>
         <translation>Siirtymät: 8 naapuria tai 16 (ratsun siirrot mukana)</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="96"/>
+        <location filename="../algorithms/route_common.py" line="97"/>
         <source>Cost to minimise: energy (kJ) or time (s)</source>
         <translation>Minimoitava kustannus: energia (kJ) tai aika (s)</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="101"/>
+        <location filename="../algorithms/route_common.py" line="102"/>
         <source>Lateral inclination limit [°] (§3.1.1)</source>
         <translation>Sivukaltevuuden raja [°] (§3.1.1)</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="177"/>
+        <location filename="../algorithms/route_common.py" line="188"/>
         <source>a horizontal resistance F_b is ≥ 0 kN (use the cost surface's OUTPUT_RESISTANCE)</source>
         <translation>vaakasuora vastus F_b on ≥ 0 kN (käytä kustannuspinnan tulosta OUTPUT_RESISTANCE)</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="180"/>
+        <location filename="../algorithms/route_common.py" line="191"/>
         <source>RESISTANCE has no passable cell: every cell is no-go or nodata. Look at the cost surface's reason raster (OUTPUT_REASON) to see which limit fails (e.g. snow too deep).</source>
         <translation>RESISTANCE-rasterissa ei ole yhtään kuljettavaa solua: jokainen solu on kulkukelvoton tai vailla arvoa. Katso kustannuspinnan syyrasterista (OUTPUT_REASON), mikä raja ylittyy (esim. liian syvä lumi).</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="187"/>
+        <location filename="../algorithms/route_common.py" line="198"/>
         <source>a coefficient of disadvantage is 0 … ∞</source>
         <translation>haittakerroin on 0 … ∞</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="288"/>
+        <location filename="../algorithms/route_common.py" line="299"/>
         <source>{0}: a probability of no-go is 0 … 1; the raster has values from {1:g} to {2:g}.</source>
         <translation>{0}: kulkukelvottomuuden todennäköisyys on 0 … 1; rasterin arvot ovat {1:g} … {2:g}.</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="309"/>
+        <location filename="../algorithms/route_common.py" line="318"/>
         <source>{0}: {1} cell(s) are negative (lowest {2:g}); {3}. Set them to nodata (no-go) or fix the raster.</source>
         <translation>{0}: {1} solua on negatiivisia (pienin {2:g}); {3}. Aseta ne arvottomiksi (kulkukelvoton) tai korjaa rasteri.</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="366"/>
+        <location filename="../algorithms/route_common.py" line="375"/>
         <source>outside the DEM</source>
         <translation>korkeusmallin ulkopuolella</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="367"/>
+        <location filename="../algorithms/route_common.py" line="376"/>
         <source>on DEM nodata</source>
         <translation>korkeusmallin nodata-solussa</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="368"/>
+        <location filename="../algorithms/route_common.py" line="377"/>
         <source>in a no-go cell of the resistance raster</source>
         <translation>kulkuvastusrasterin ajokelvottomassa solussa</translation>
     </message>
     <message>
-        <location filename="../algorithms/route_common.py" line="369"/>
+        <location filename="../algorithms/route_common.py" line="378"/>
         <source>in a forbidden cell (coefficient of disadvantage infinite)</source>
         <translation>kielletyssä solussa (haittakerroin ääretön)</translation>
     </message>
@@ -2102,87 +2104,127 @@
         <translation>{0}: maalajikoodit {1} eivät ole Metsäkeskuksen maaperäkoodeja (SOIL_CODE_LIST = metsakeskus; koodit ovat tiedostossa resources/metsakeskus_soiltypes.csv). Tarkista SOIL_FIELD (soiltype) tai valitse SOIL_CODE_LIST = terrain_mobility.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="107"/>
+        <location filename="../algorithms/standstoroad.py" line="129"/>
+        <source>{0} = {1:g} m is larger than the DEM ({2:g} m): every window is the whole grid.</source>
+        <translation>{0} = {1:g} m on suurempi kuin korkeusmalli ({2:g} m): jokainen ikkuna on koko ruudukko.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/standstoroad.py" line="132"/>
+        <source>{0} = {1:g} m is less than 3 cells ({2:g} m): most stands will be flagged.</source>
+        <translation>{0} = {1:g} m on alle 3 solua ({2:g} m): useimmat kuviot merkitään.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/standstoroad.py" line="156"/>
+        <source>Routing {0} stands in {1} tiles of {2:g} m with a halo of {3:g} m ({4})…</source>
+        <translation>Reititetään {0} kuviota {1} ruudussa ({2:g} m), reunavyöhyke {3:g} m ({4})…</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/standstoroad.py" line="157"/>
+        <source>in this process</source>
+        <translation>tässä prosessissa</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/standstoroad.py" line="173"/>
+        <source>the best route may leave the halo of MAX_FORWARDING_M = {0:g} m around its tile (this is the best route inside it); increase MAX_FORWARDING_M</source>
+        <translation>paras reitti voi kulkea ruudun ympärillä olevan MAX_FORWARDING_M = {0:g} m reunavyöhykkeen ulkopuolella (tämä on paras reitti sen sisällä); suurenna MAX_FORWARDING_M</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/standstoroad.py" line="176"/>
+        <source>no route within the halo of MAX_FORWARDING_M = {0:g} m around its tile; increase MAX_FORWARDING_M</source>
+        <translation>ei reittiä ruudun ympärillä olevan MAX_FORWARDING_M = {0:g} m reunavyöhykkeen sisällä; suurenna MAX_FORWARDING_M</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/standstoroad.py" line="192"/>
         <source>stands,forwarding,forwarding distance,landing,roadside,road,forest,haulage,route,least cost</source>
         <translation>kuvio,metsikkökuvio,lähikuljetus,kuljetusmatka,varastopaikka,tienvarsi,tie,metsä,reitti,stands,forwarding,forwarding distance,landing,roadside,road,forest,haulage,route,least cost</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="114"/>
+        <location filename="../algorithms/standstoroad.py" line="199"/>
         <source>Stands to road (forwarding routes and landings)</source>
         <translation>Kuviolta tielle (kuljetusreitit ja varastopaikat)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="136"/>
+        <location filename="../algorithms/standstoroad.py" line="221"/>
         <source>Roads on the grid</source>
         <translation>Tiet hilaan</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="140"/>
+        <location filename="../algorithms/standstoroad.py" line="226"/>
         <source>{0} road cells on the DEM grid, {1} of them passable (landing candidates).</source>
         <translation>Korkeusmallin hilalla {0} tiesolua, joista {1} ajettavia (varastopaikkaehdokkaita).</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="142"/>
+        <location filename="../algorithms/standstoroad.py" line="228"/>
         <source>Stands and their haulage centres</source>
         <translation>Kuviot ja niiden kuljetuskeskipisteet</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="146"/>
+        <location filename="../algorithms/standstoroad.py" line="232"/>
         <source>Searching the routes to the roads</source>
         <translation>Reittien haku teille</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="148"/>
+        <location filename="../algorithms/standstoroad.py" line="234"/>
         <source>no road cell within the DEM</source>
         <translation>korkeusmallin alueella ei ole tiesolua</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="149"/>
+        <location filename="../algorithms/standstoroad.py" line="235"/>
         <source>every road cell is no-go in the cost surface</source>
         <translation>jokainen tiesolu on kustannuspinnassa ajokelvoton</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="155"/>
+        <location filename="../algorithms/standstoroad.py" line="244"/>
         <source>Accumulating the cost to the roads from {0} road cells ({1} neighbours, {2})…</source>
         <translation>Kerrytetään kustannusta teille {0} tiesolusta ({1} naapuria, {2})…</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="161"/>
+        <location filename="../algorithms/standstoroad.py" line="250"/>
         <source>Landings and forwarding figures</source>
         <translation>Varastopaikat ja metsäkuljetuksen tunnusluvut</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="167"/>
+        <location filename="../algorithms/standstoroad.py" line="258"/>
         <source>Searching the empty legs from the landings to the stands</source>
         <translation>Haetaan tyhjänä ajon reitit varastopaikoilta kuvioille</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="169"/>
+        <location filename="../algorithms/standstoroad.py" line="260"/>
         <source>Writing the stands, routes and landings</source>
         <translation>Kuvioiden, reittien ja varastopaikkojen kirjoitus</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="187"/>
+        <location filename="../algorithms/standstoroad.py" line="277"/>
+        <source>{0} tiles of {1:g} m with a halo of {2:g} m; {3} of {4} stands proved equal to one search over the whole grid.</source>
+        <translation>{0} ruutua ({1:g} m), reunavyöhyke {2:g} m; {3}/{4} kuviolle osoitettu sama tulos kuin yhdellä koko ruudukon haulla.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/standstoroad.py" line="281"/>
+        <source>{0} stand(s) flagged halo_exceeded = 1: their best route may leave the halo of MAX_FORWARDING_M = {1:g} m around their tile (their route is the best inside it); increase MAX_FORWARDING_M.</source>
+        <translation>{0} kuviota merkitty halo_exceeded = 1: niiden paras reitti voi kulkea ruudun ympärillä olevan MAX_FORWARDING_M = {1:g} m reunavyöhykkeen ulkopuolella (niiden reitti on paras sen sisällä); suurenna MAX_FORWARDING_M.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/standstoroad.py" line="287"/>
         <source>{0} of {1} stands reach a road; mean forwarding distance {2:.0f} m; {3} landings.</source>
         <translation>{0}/{1} kuviota pääsee tielle; keskimääräinen kuljetusmatka {2:.0f} m; {3} varastopaikkaa.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad.py" line="191"/>
+        <location filename="../algorithms/standstoroad.py" line="291"/>
         <source>Stand {0}: not reachable — {1}</source>
         <translation>Kuvio {0}: ei saavutettavissa — {1}</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_cycle.py" line="28"/>
+        <location filename="../algorithms/standstoroad_cycle.py" line="41"/>
         <source>{0}: cells are negative; a horizontal resistance F_b is ≥ 0 kN (use the cost surface's OUTPUT_RESISTANCE).</source>
         <translation>{0}: soluissa on negatiivisia arvoja; vaakasuora kulkuvastus F_b on ≥ 0 kN (käytä kustannuspinnan OUTPUT_RESISTANCE-tulosta).</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_cycle.py" line="45"/>
+        <location filename="../algorithms/standstoroad_cycle.py" line="55"/>
         <source>reachable empty but not loaded: {0}</source>
         <translation>saavutettavissa tyhjänä mutta ei kuormattuna: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_cycle.py" line="47"/>
+        <location filename="../algorithms/standstoroad_cycle.py" line="57"/>
         <source>no empty route from the landing to the stand (RESISTANCE_EMPTY)</source>
         <translation>ei tyhjänä ajon reittiä varastopaikalta kuviolle (RESISTANCE_EMPTY)</translation>
     </message>
@@ -2288,129 +2330,149 @@
         <translation>Kuvio {0}: painotettu keskipiste ei ole kuvion sisällä; käytetään kuvion pinnalla olevaa pistettä.</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_outputs.py" line="184"/>
+        <location filename="../algorithms/standstoroad_outputs.py" line="188"/>
         <source>forwarding distance {0}–{1} m</source>
         <translation>kuljetusmatka {0}–{1} m</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_outputs.py" line="184"/>
+        <location filename="../algorithms/standstoroad_outputs.py" line="188"/>
         <source>forwarding distance ≥ {0} m</source>
         <translation>kuljetusmatka ≥ {0} m</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_outputs.py" line="192"/>
+        <location filename="../algorithms/standstoroad_outputs.py" line="196"/>
         <source>no route to a road</source>
         <translation>ei reittiä tielle</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="67"/>
+        <location filename="../algorithms/standstoroad_params.py" line="83"/>
         <source>&lt;p&gt;For every tree stand (§4) the cheapest off-road route of the machine from the stand's haulage centre to the nearest reachable road cell (§5), on the cost surface of §7: moves priced by the route model of &lt;i&gt;Optimal route&lt;/i&gt; (slope resistance of table 3.1 in the direction of travel, F_b of the cells, lateral-inclination and power go/no-go per move).&lt;/p&gt;&lt;p&gt;One multi-source search runs from all road cells on the reversed graph, so each stand's cost is exact for travel &lt;b&gt;from the stand to the road&lt;/b&gt;, and the run time hardly grows with the number of stands.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Inputs&lt;/b&gt;: stand polygons (optional id field and volume/weight field), road lines with an optional filter expression for the roads that can take a landing (e.g. &lt;code&gt;"road_class" &amp;gt;= 5&lt;/code&gt;), the DEM (projected CRS), the RESISTANCE raster of &lt;i&gt;Cost surface&lt;/i&gt; (F_b, kN; nodata = no-go) and optionally its coefficient of disadvantage raster and its reason raster (to say why a stand's centre is no-go). The graphical-modeller model &lt;i&gt;Stands to road with season&lt;/i&gt; chains wetness and frost depth → cost surface → this algorithm.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Haulage centre&lt;/b&gt;: the polygon centroid (may fall outside a concave stand), a point guaranteed on the polygon, or the mean of the stand's cells weighted by the VOLUME_RASTER (m³/ha) — by cell area, i.e. the mean of the cell centres, when no volume raster is given.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Outputs&lt;/b&gt;: routes (one line per reachable stand, with the attributes of &lt;i&gt;Optimal route&lt;/i&gt;), the stands with forwarding distance (horizontal route length, m), surface distance, cost, energy, time, reachable yes/no and the reason, and the landings (one point per road cell that receives stands, with the number of stands, their ids, their summed weight and the road's attributes). Invalid geometries are repaired; multipart stands are one stand.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Forwarding cycle&lt;/b&gt;: with RESISTANCE_EMPTY (the Cost surface of the same machine without load, load mass 0) the empty leg is routed too, from the stand's landing to the stand, with the unloaded weight and the empty driving speeds; the loaded leg runs stand → road on RESISTANCE with the loaded weight. OUTPUT_STANDS then has empty_time_s, loaded_time_s, cycle_time_s = empty + loaded [s], empty_energy_kj and loaded_energy_kj [kJ]; OUTPUT_ROUTES has one line per leg, its &lt;code&gt;leg&lt;/code&gt; field says empty or loaded. A stand that is reachable empty but not loaded is reported so (reachable = no, its empty leg from the nearest road cell).&lt;/p&gt;</source>
         <translation>&lt;p&gt;Jokaiselle metsikkökuviolle (§4) koneen edullisin maastoreitti kuvion kuljetuskeskipisteestä lähimpään saavutettavaan tiesoluun (§5) §7:n kustannuspinnalla: siirtymät hinnoitellaan &lt;i&gt;Optimaalisen reitin&lt;/i&gt; reittimallilla (taulukon 3.1 kaltevuusvastus ajosuunnassa, solujen F_b, sivukaltevuuden ja tehon ajettavuusehdot siirtymittäin).&lt;/p&gt;&lt;p&gt;Yksi monilähdehaku lähtee kaikista tiesoluista käännetyssä verkossa, joten kunkin kuvion kustannus on tarkka ajolle &lt;b&gt;kuviolta tielle&lt;/b&gt;, eikä ajoaika juuri kasva kuvioiden määrän mukana.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Syötteet&lt;/b&gt;: kuviopolygonit (valinnainen tunnuskenttä ja tilavuus-/painokenttä), tieviivat ja valinnainen suodatinlauseke teille, joille voi tehdä varastopaikan (esim. &lt;code&gt;"road_class" &amp;gt;= 5&lt;/code&gt;), korkeusmalli (tasokoordinaatisto), &lt;i&gt;Kustannuspinnan&lt;/i&gt; RESISTANCE-rasteri (F_b, kN; nodata = ajokelvoton) ja valinnaisesti sen haittakerroinrasteri ja syyrasteri (kertomaan, miksi kuvion keskipiste on ajokelvoton). Graafisen mallintajan malli &lt;i&gt;Stands to road with season&lt;/i&gt; ketjuttaa märkyys ja roudan syvyys → kustannuspinta → tämä algoritmi.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Kuljetuskeskipiste&lt;/b&gt;: polygonin painopiste (voi osua koveran kuvion ulkopuolelle), polygonin sisällä varmasti oleva piste tai kuvion solujen keskiarvo VOLUME_RASTER-rasterin (m³/ha) tilavuuksilla painotettuna — ilman tilavuusrasteria solujen pinta-alalla eli solujen keskipisteiden keskiarvo.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Tulokset&lt;/b&gt;: reitit (yksi viiva saavutettavaa kuviota kohti &lt;i&gt;Optimaalisen reitin&lt;/i&gt; ominaisuustiedoin), kuviot kuljetusmatkoineen (reitin vaakapituus, m), pintamatka, kustannus, energia, aika, saavutettavuus kyllä/ei ja syy, sekä varastopaikat (yksi piste jokaista kuvioita vastaanottavaa tiesolua kohti: kuvioiden määrä, niiden tunnukset, yhteenlaskettu paino ja tien ominaisuustiedot). Virheelliset geometriat korjataan; moniosainen kuvio on yksi kuvio.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Kuljetussykli&lt;/b&gt;: kun RESISTANCE_EMPTY (saman koneen Kustannuspinta ilman kuormaa, kuorman massa 0) annetaan, myös tyhjänä ajo reititetään kuvion varastopaikalta kuviolle kuormaamattoman koneen painolla ja tyhjänä ajon nopeuksilla; kuormattuna ajo kulkee kuviolta tielle RESISTANCE-rasterilla kuormatun koneen painolla. OUTPUT_STANDS saa silloin kentät empty_time_s, loaded_time_s, cycle_time_s = tyhjänä + kuormattuna [s], empty_energy_kj ja loaded_energy_kj [kJ]; OUTPUT_ROUTES sisältää yhden viivan kutakin ajoa kohti, ja sen &lt;code&gt;leg&lt;/code&gt;-kenttä kertoo empty tai loaded. Kuvio, jolle pääsee tyhjänä mutta ei kuormattuna, raportoidaan niin (reachable = no, tyhjänä ajo lähimmästä tiesolusta).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="98"/>
+        <location filename="../algorithms/standstoroad_params.py" line="114"/>
+        <source>&lt;p&gt;&lt;b&gt;Region scale: tiles and a Dask cluster&lt;/b&gt; (advanced): with TILE_SIZE_M &amp;gt; 0 or a DASK_SCHEDULER the stands are routed in tiles of TILE_SIZE_M [m] (0: automatic, 4 × MAX_FORWARDING_M), grouped by the tile of their haulage centre's cell; each tile is routed in a window of the tile and a halo of MAX_FORWARDING_M [m] (default 2000 m) around it, from the road cells in the window, and the tiles run in this process or on the Dask cluster of DASK_SCHEDULER (empty: in process; local:N: N local worker processes; tcp://HOST:PORT: an existing scheduler; see docs/cluster.md). A stand's result is the single-machine run's whenever the window proves that no route leaving it can be cheaper (reaching the window's border costs at least the stand's route to the road). A stand for which that cannot be proved keeps the best route inside its window but is &lt;b&gt;flagged&lt;/b&gt;: OUTPUT_STANDS has the field &lt;code&gt;halo_exceeded&lt;/code&gt; (1 = the best route may leave the halo: increase MAX_FORWARDING_M; 0 = exact), and the log counts them. Without TILE_SIZE_M and DASK_SCHEDULER one search covers the whole grid, as before, and there is no such field.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Aluetaso: ruudut ja Dask-klusteri&lt;/b&gt; (lisäasetus): kun TILE_SIZE_M &amp;gt; 0 tai DASK_SCHEDULER on annettu, kuviot reititetään TILE_SIZE_M [m] kokoisissa ruuduissa (0: automaattinen, 4 × MAX_FORWARDING_M) sen ruudun mukaan, jossa kuvion kuljetuskeskipisteen solu on; kukin ruutu reititetään ikkunassa, joka on ruutu ja sen ympärillä MAX_FORWARDING_M [m] (oletus 2000 m) reunavyöhyke, ikkunan tiesoluista, ja ruudut ajetaan tässä prosessissa tai DASK_SCHEDULER-klusterissa (tyhjä: tässä prosessissa; local:N: N paikallista työprosessia; tcp://HOST:PORT: olemassa oleva ajastin; ks. docs/cluster.md). Kuvion tulos on sama kuin yhden koneen ajossa aina, kun ikkuna osoittaa, ettei sieltä poistuva reitti voi olla halvempi (ikkunan reunalle pääsy maksaa vähintään kuvion reitin tielle). Kuvio, jolle tätä ei voida osoittaa, saa parhaan reitin ikkunansa sisältä mutta &lt;b&gt;merkitään&lt;/b&gt;: OUTPUT_STANDS-tasolla on kenttä &lt;code&gt;halo_exceeded&lt;/code&gt; (1 = paras reitti voi kulkea reunavyöhykkeen ulkopuolella: suurenna MAX_FORWARDING_M; 0 = tarkka), ja loki laskee ne. Ilman TILE_SIZE_M- ja DASK_SCHEDULER-parametreja yksi haku kattaa koko ruudukon kuten ennenkin, eikä kenttää ole.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/standstoroad_params.py" line="127"/>
         <source>&lt;p&gt;In Stands to road a segment's route_id is the position of its route in OUTPUT_ROUTES (1, 2, …).&lt;/p&gt;</source>
         <translation>&lt;p&gt;Kuviolta tielle -algoritmissa osuuden route_id on sen reitin järjestysnumero OUTPUT_ROUTES-tasossa (1, 2, …).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="99"/>
+        <location filename="../algorithms/standstoroad_params.py" line="128"/>
         <source>&lt;p&gt;With RESISTANCE_EMPTY the segments are those of the loaded legs.&lt;/p&gt;</source>
         <translation>&lt;p&gt;RESISTANCE_EMPTY-rasterin kanssa osuudet ovat kuormattuna ajon reittien osuuksia.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="109"/>
+        <location filename="../algorithms/standstoroad_params.py" line="138"/>
         <source>Tree stands (polygons)</source>
         <translation>Metsikkökuviot (polygonit)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="111"/>
+        <location filename="../algorithms/standstoroad_params.py" line="140"/>
         <source>Stand id field (empty: feature id)</source>
         <translation>Kuviotunnuksen kenttä (tyhjä: kohteen id)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="114"/>
+        <location filename="../algorithms/standstoroad_params.py" line="143"/>
         <source>Volume / weight field (e.g. m³), summed per landing</source>
         <translation>Tilavuus- / painokenttä (esim. m³), summataan varastopaikoittain</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="117"/>
+        <location filename="../algorithms/standstoroad_params.py" line="146"/>
         <source>Roads (lines)</source>
         <translation>Tiet (viivat)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="119"/>
+        <location filename="../algorithms/standstoroad_params.py" line="148"/>
         <source>Roads that can take a landing (filter expression; empty: all)</source>
         <translation>Tiet, joille voi tehdä varastopaikan (suodatinlauseke; tyhjä: kaikki)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="123"/>
+        <location filename="../algorithms/standstoroad_params.py" line="152"/>
         <source>Coefficient of disadvantage raster (Cost surface output; nodata = forbidden)</source>
         <translation>Haittakerroinrasteri (Kustannuspinnan tulos; nodata = kielletty)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="127"/>
+        <location filename="../algorithms/standstoroad_params.py" line="156"/>
         <source>No-go reason raster (Cost surface output, for messages)</source>
         <translation>Ajokelvottomuuden syyrasteri (Kustannuspinnan tulos, ilmoituksia varten)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="129"/>
+        <location filename="../algorithms/standstoroad_params.py" line="158"/>
         <source>Horizontal resistance F_b of the machine without load [kN] (Cost surface with load 0; optional: also routes the empty leg road → stand)</source>
         <translation>Kuormaamattoman koneen vaakasuora kulkuvastus F_b [kN] (Kustannuspinta kuorman massalla 0; valinnainen: reititetään myös tyhjänä ajo tieltä kuviolle)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="132"/>
+        <location filename="../algorithms/standstoroad_params.py" line="161"/>
         <source>Growing stock raster [m³/ha] (for the volume-weighted centre)</source>
         <translation>Puustotilavuusrasteri [m³/ha] (tilavuuspainotettua keskipistettä varten)</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="133"/>
+        <location filename="../algorithms/standstoroad_params.py" line="162"/>
         <source>Haulage centre of a stand</source>
         <translation>Kuvion kuljetuskeskipiste</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="139"/>
+        <location filename="../algorithms/standstoroad_params.py" line="168"/>
         <source>Forwarding routes</source>
         <translation>Kuljetusreitit</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="141"/>
+        <location filename="../algorithms/standstoroad_params.py" line="170"/>
         <source>Stands with forwarding distance</source>
         <translation>Kuviot kuljetusmatkoineen</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="143"/>
+        <location filename="../algorithms/standstoroad_params.py" line="172"/>
         <source>Landings</source>
         <translation>Varastopaikat</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="145"/>
+        <location filename="../algorithms/standstoroad_params.py" line="175"/>
+        <source>Halo around each tile: the window a tile is routed in [m] (with TILE_SIZE_M or DASK_SCHEDULER)</source>
+        <translation>Reunavyöhyke kunkin ruudun ympärillä: ikkuna, jossa ruutu reititetään [m] (TILE_SIZE_M tai DASK_SCHEDULER)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/standstoroad_params.py" line="179"/>
+        <source>Tile size [m] (0: one search over the whole grid; automatic 4 × MAX_FORWARDING_M with DASK_SCHEDULER)</source>
+        <translation>Ruudun koko [m] (0: yksi haku koko ruudukossa; DASK_SCHEDULER-parametrin kanssa automaattisesti 4 × MAX_FORWARDING_M)</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/standstoroad_params.py" line="183"/>
         <source>Number of stands</source>
         <translation>Kuvioiden määrä</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="146"/>
+        <location filename="../algorithms/standstoroad_params.py" line="184"/>
         <source>Number of stands with a route</source>
         <translation>Kuvioita, joilla on reitti</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="148"/>
+        <location filename="../algorithms/standstoroad_params.py" line="186"/>
         <source>Mean forwarding distance of the reachable stands [m]</source>
         <translation>Saavutettavien kuvioiden keskimääräinen kuljetusmatka [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="149"/>
+        <location filename="../algorithms/standstoroad_params.py" line="187"/>
         <source>Mean one-way driving time [s]</source>
         <translation>Keskimääräinen yhdensuuntainen ajoaika [s]</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="151"/>
+        <location filename="../algorithms/standstoroad_params.py" line="189"/>
         <source>Weight-weighted mean forwarding distance [m]</source>
         <translation>Painolla painotettu keskimääräinen kuljetusmatka [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/standstoroad_params.py" line="161"/>
+        <location filename="../algorithms/standstoroad_params.py" line="199"/>
         <source>ROAD_FILTER: {0}</source>
         <translation>ROAD_FILTER: {0}</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/standstoroad_params.py" line="205"/>
+        <source>{0}: {1:g} m is not a length {2} m; give a finite length {2} m.</source>
+        <translation>{0}: {1:g} m ei ole pituus {2} m; anna äärellinen pituus {2} m.</translation>
     </message>
     <message>
         <location filename="../algorithms/styling.py" line="125"/>
