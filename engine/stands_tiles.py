@@ -13,13 +13,14 @@ window is a route of the grid, and its cost is an upper bound of the stand's opt
 **The halo certificate.**  A route that leaves the window has a last cell ``a`` inside it before its
 first move out, within two cells (a knight move) of a window side that is not the grid edge (the
 *ring*); its part stand → ``a`` lies in the window and costs at least ``R(stand)``, the cheapest
-stand → ring cost in the window (one reverse search from the ring cells), and every further move
-costs more than 0.  So when ``R(stand) ≥ C(stand)`` (the window's best cost) no route leaving the
-window is cheaper: the window's route is the grid's optimum, the route of the single-machine run
-(cost, path and figures identical, up to the order between exactly equal-cost routes).  Otherwise
-the stand is **flagged** (``halo_exceeded``): its best route might leave the window.  A stand
-without a route in the window is unreachable for sure only when the ring cannot be reached from it
-either (its reachable region lies inside the window), else flagged.  The empty leg (landing →
+stand → ring cost in the window, and every further move costs more than 0.  So when ``R(stand) ≥
+C(stand)`` (the window's best cost to a road) no route leaving the window is cheaper: the window's
+route is the grid's optimum, the route of the single-machine run (cost, path and figures identical,
+up to the order between exactly equal-cost routes).  Otherwise the stand is **flagged**
+(``halo_exceeded``): its best route might leave the window.  Both costs come from ONE reverse search
+from the road cells and the ring cells together (:func:`_loaded_routes`): a stand whose cheapest end
+is a road is proved; only the flagged stands are searched again from the roads alone.  A stand
+that reaches neither is enclosed in the window without a road: unreachable for sure.  The empty leg (landing →
 stand on RESISTANCE_EMPTY) is certified the same way with a forward search from the ring
 (every route entering the window from outside costs at least ring → stand).
 """
@@ -199,6 +200,38 @@ def _ring_cost(surface, ring, cells, costs, reverse, progress):
     return np.array([acc.cost[c] for c in cells])
 
 
+def _loaded_routes(surface, starts, ends, ring, progress):
+    """[(route, flagged)] of the loaded legs start → road in a window.
+
+    ONE reverse search from the road cells and the ring cells together: a start whose cheapest end is a
+    road cell costs no more to the road than to the ring — proved, and its route is the road-only
+    search's (every cell on it costs less to the road than to the ring, so the search tree along it is
+    the same); a start whose cheapest end is a ring cell is flagged and routed again from the road
+    cells alone (its best route inside the window); a start that reaches neither is enclosed in the
+    window without a road: no route at all, not flagged."""
+    prog = mroute.Progress.of(progress)
+    road_set = set(ends)
+    ring = [c for c in ring if c not in road_set]
+    if not ends and not ring:
+        return [(_no_road(k), False) for k in range(len(starts))]
+    routes, _acc = mroute.routes_to_nearest_end(surface, starts, list(ends) + ring, progress=prog.sub(0.0, 0.7))
+    flagged = [k for k, rt in enumerate(routes) if rt.status == "ok" and rt.end_index >= len(ends)]
+    again = []
+    if flagged and ends:
+        again, _acc = mroute.routes_to_nearest_end(surface, [starts[k] for k in flagged], ends,
+                                                   progress=prog.sub(0.7, 1.0))
+    for n, k in enumerate(flagged):
+        routes[k] = again[n] if again else _no_road(k)
+        routes[k].start_index = k
+    prog(1.0)
+    flags = set(flagged)
+    return [(rt, k in flags) for k, rt in enumerate(routes)]
+
+
+def _no_road(k: int) -> mroute.Route:
+    return mroute.Route(k, -1, None, {"cost": np.inf}, status="error", message="no road cell in the window")
+
+
 def _no_route(route: mroute.Route | None) -> bool:
     """True for a route that failed because nothing connects the stand to a road (not a bad cell)."""
     return route is not None and route.status != "ok" and (
@@ -228,25 +261,17 @@ def route_tile(tile: Tile, inputs: TileInputs, progress=None) -> list[StandResul
     landings = [None] * len(out)
     if which:
         starts = [local[j] for j in which]
-        if ends:
-            routes, _acc = mroute.routes_to_nearest_end(surface, starts, ends, progress=prog.sub(0.0, 0.35))
-        else:
-            routes = [mroute.Route(j, -1, None, {"cost": np.inf}, status="error", message="no usable end point")
-                      for j in range(len(starts))]
-        costs = [rt.cost if rt.status == "ok" else np.inf for rt in routes]
-        ring_cost = _ring_cost(surface, _ring(surface, box, inputs.shape), starts, costs, True, prog.sub(0.35, 0.5))
-        for j, rt, cost, rc in zip(which, routes, costs, ring_cost):
+        routes = _loaded_routes(surface, starts, ends, _ring(surface, box, inputs.shape), prog.sub(0.0, 0.5))
+        for j, (rt, flagged) in zip(which, routes):
+            out[j].halo_exceeded = flagged
             if rt.status == "ok":
-                out[j].halo_exceeded = bool(rc < cost)
                 landings[j] = rt.path[-1]
-            elif _no_route(rt):
-                out[j].halo_exceeded = bool(np.isfinite(rc))
             out[j].route = _shifted(rt, r0, c0)
     if inputs.resistance_empty:
         empty = _window_surface(inputs, box, inputs.resistance_empty, inputs.surface_empty)
-        legs = mroute.routes_from_road_to_stands(empty, local, landings, ends, progress=prog.sub(0.5, 0.85))
+        legs = mroute.routes_from_road_to_stands(empty, local, landings, ends, progress=prog.sub(0.5, 0.8))
         costs = [leg.cost if leg.status == "ok" else np.inf for leg in legs]
-        ring_cost = _ring_cost(empty, _ring(empty, box, inputs.shape), local, costs, False, prog.sub(0.85, 1.0))
+        ring_cost = _ring_cost(empty, _ring(empty, box, inputs.shape), local, costs, False, prog.sub(0.8, 1.0))
         for j, leg in enumerate(legs):
             if leg.status == "ok":
                 out[j].halo_exceeded |= bool(ring_cost[j] < costs[j])
