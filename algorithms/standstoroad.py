@@ -169,7 +169,7 @@ class StandsTiles:
         halo_m = req.tiling[2]
         for i, res in tiled["results"].items():
             results[i][HALO_EXCEEDED_FIELD] = int(res.halo_exceeded)
-            if res.halo_exceeded and res.route is not None:
+            if res.halo_exceeded and res.route is not None:  # (a stand only flagged by its empty leg keeps its reason)
                 results[i]["reason"] = (tr("the best route may leave the halo of MAX_FORWARDING_M = {0:g} m around "
                                            "its tile (this is the best route inside it); increase MAX_FORWARDING_M")
                                         if "path" in results[i] else

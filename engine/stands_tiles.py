@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -126,7 +126,7 @@ class StandResult:
     halo_exceeded: bool = False
     """The best route (either leg) might leave the window: the result may differ from the whole grid's."""
     tile: int = 0
-    extra: dict = field(default_factory=dict)
+    """The index of the stand's tile."""
 
 
 def plan_tiles(cells: Sequence, loaded: Sequence[bool], shape, cellsize, tile_size_m: float,
