@@ -224,7 +224,7 @@ def main(argv=None) -> int:
     runs += [(f"local{n}", f"DASK_SCHEDULER=local:{n}", dict(tiling, DASK_SCHEDULER=f"local:{n}"))
              for n in args.workers]
     rows, single = [], None
-    head = ("| run | wall s (median) | CPU s: process + workers | peak RSS MB: process / largest worker | "
+    head = ("| run | wall s (median) | CPU s: process + workers | peak RSS MB: process / largest child | "
             "stands reached | proved = single run | proved ≠ single run | flagged halo_exceeded |")
     print(head)
     print("|---|---|---|---|---|---|---|---|")
@@ -258,7 +258,21 @@ def main(argv=None) -> int:
             "(the local cluster's processes, ended with the run). Load average at the start: "
             f"{os.getloadavg()[0]:.1f}.", "", head, "|---|---|---|---|---|---|---|---|", *rows, "",
             "*proved = single run*: stands with halo_exceeded = 0 whose forwarding distance, cost, time, "
-            "reachable and reason equal the single run's exactly; *proved ≠ single run* must be 0.", ""]
+            "reachable and reason equal the single run's exactly; *proved ≠ single run* must be 0. The local "
+            "cluster is started and closed by each run (inside the wall time); its workers import the plugin "
+            "from this machine's files (numba kernels from the cache). The peak RSS of the workers is "
+            "RUSAGE_CHILDREN's: the largest child process of the run.", "",
+            "On one machine whose memory holds the grid the tiles do more work than the one search: every "
+            "window (the tile and the halo on each side: 12 km × 12 km at the automatic 8 km tiles and 2 km "
+            "halo) is searched, overlapping its neighbours, so the tiled runs take more CPU here. What they buy "
+            "is that no process searches, or holds the move-cost table of, more than one window, and that the "
+            "windows spread over the nodes of a cluster.", ""]
+        if (args.factor, args.stands) != (4, 10000):
+            text += ["**Status**: this is the bench's check at a reduced size, not the benchmark of issue 15 "
+                     "item 6 (10^4 stands on the 12.3 Mcell DEM), which is", "",
+                     "    PATH=/usr/bin:/bin QT_QPA_PLATFORM=offscreen /usr/bin/python3 bench/bench_region_stands.py "
+                     "\\", "        --factor 4 --stands 10000 --runs 3 --inprocess-tiles --write", "",
+                     "on the idle machine; it rewrites this page.", ""]
         with open(OUT_MD, "w", encoding="utf-8") as f:
             f.write("\n".join(text))
         print(f"wrote {OUT_MD}")
