@@ -170,11 +170,14 @@ def cluster():
         yield c
 
 
-def test_cluster_equals_in_process(terrain, cluster):
+@pytest.fixture(scope="module")
+def in_process(terrain):
     inputs, cells, loaded = terrain
     tiles = st.plan_tiles(cells, loaded, inputs.shape, (CELL, CELL), tile_size_m=600.0, halo_m=400.0)
-    here = st.run_tiles(tiles, inputs)
-    there = st.run_tiles(tiles, inputs, cluster.scheduler_address)
+    return tiles, st.run_tiles(tiles, inputs)
+
+
+def same_results(here, there):
     assert [r.stand for r in here] == [r.stand for r in there]
     for a, b in zip(here, there):
         assert a.halo_exceeded == b.halo_exceeded
@@ -183,3 +186,33 @@ def test_cluster_equals_in_process(terrain, cluster):
         else:
             same_route(a.route, b.route)
         same_route(a.empty, b.empty)
+
+
+def test_cluster_equals_in_process(terrain, in_process, cluster):
+    tiles, here = in_process
+    same_results(here, st.run_tiles(tiles, terrain[0], cluster.scheduler_address))
+
+
+def test_killed_worker_is_replaced_and_the_results_are_the_same(terrain, in_process, cluster):
+    """One worker process is killed once the first tiles are done: Dask routes its tiles again."""
+    import os
+    import signal
+    import threading
+
+    tiles, here = in_process
+    with distributed.Client(cluster) as client:
+        pids = client.run(os.getpid)
+    victim = sorted(pids.values())[0]
+    killed = threading.Event()
+
+    class Feedback:
+        def setProgress(self, p):  # noqa: N802
+            if p > 20 and not killed.is_set():
+                killed.set()
+                os.kill(victim, signal.SIGKILL)
+
+        def isCanceled(self):  # noqa: N802
+            return False
+
+    same_results(here, st.run_tiles(tiles, terrain[0], cluster.scheduler_address, feedback=Feedback()))
+    assert killed.is_set()
