@@ -288,7 +288,8 @@ def write_page(page: str, section: str) -> None:
 def main(argv=None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--tiles", type=int, default=9, help="mosaic of the cost surface: N × N copies (9: 10^9 cells)")
+    ap.add_argument("--tiles", type=int, default=9,
+                    help="mosaic of the cost surface: N × N copies (9: 10^9 cells; 0: no cost-surface run)")
     ap.add_argument("--risk-tiles", type=int, default=2, help="mosaic of the risk map (0: no risk run)")
     ap.add_argument("--members", type=int, default=20)
     ap.add_argument("--workers", type=int, nargs="*", default=[1, 2])
@@ -304,13 +305,13 @@ def main(argv=None) -> int:
     block_rows = args.block_rows or None
     load0 = os.getloadavg()[0]
     t0 = time.perf_counter()
-    inputs = _inputs(folder, args.tiles)
+    inputs = _inputs(folder, args.tiles) if args.tiles else None
     risk_inputs = _inputs(folder, args.risk_tiles) if args.risk_tiles else None
     print(f"inputs ready in {time.perf_counter() - t0:.1f} s; block rows {args.block_rows or 'automatic'}", flush=True)
     print("| job | grid | run | wall s | throughput | CPU s | per CPU s | peak RSS per worker MB |")
     print("|---|---|---|---|---|---|---|---|", flush=True)
     results = []
-    for threads in args.inprocess:
+    for threads in args.inprocess if inputs else ():
         results.append(run_inprocess(inputs, folder, threads, block_rows, args.ext))
         print(row(results[-1]), flush=True)
     for what, ins in (("costsurface", inputs), ("risk", risk_inputs)):
