@@ -195,8 +195,10 @@ def worker_setup() -> None:
     mmap threshold at 128 KB: every block temporary of the model (64 Ki cells of float64 = 512 KB)
     was then mapped and unmapped, with its pages zeroed, once per operation — twice the CPU per cell
     of the in-process run.  The thresholds are set back to the values a plain process reaches
-    (:data:`WORKER_MMAP_THRESHOLD`, :data:`WORKER_TRIM_THRESHOLD`).  GDAL and the numeric libraries
-    get one thread each (a worker is one of many processes on its node)."""
+    (:data:`WORKER_MMAP_THRESHOLD`, :data:`WORKER_TRIM_THRESHOLD`).  GDAL gets one thread
+    (``GDAL_NUM_THREADS``), block functions one chunk thread (:func:`chunk_threads`), and the OpenMP/BLAS
+    thread variables default to 1 for libraries loaded later (a nanny sets them already): a worker is
+    one of many processes on its node."""
     if _SET_UP:
         return
     _SET_UP.append(True)
