@@ -246,3 +246,26 @@ def test_vrt_output_failing_after_the_blocks_leaves_nothing(inputs, tmp_path, mo
     with pytest.raises(RuntimeError, match="disk full"):
         blocks.run_block_job(job(), inputs, vrt_outputs(tmp_path), grid, "", block_rows=64, threads=2)
     assert built and os.listdir(tmp_path) == []
+
+
+def test_cached_datasets_see_a_rewritten_input(tmp_path):
+    """A thread keeps its input datasets open between blocks; a file written again at the same path is
+    read anew (not the cached dataset's old cells)."""
+    path = str(tmp_path / "a.tif")
+    win = rio.Window(0, 4, 0, 0, 5, 0, 1)
+    for value in (1.0, 2.0):
+        if os.path.exists(path):
+            os.remove(path)
+        gisdata.make_raster(path, np.full((4, 5), value, np.float32), 380000.0, 6670000.0, 10.0, 3067, None, None)
+        arrays, masks = blocks.read_block_cached({"x": path}, win)
+        assert (arrays["x"] == value).all() and not masks["x"].any()
+    blocks.drop_cached_datasets()
+
+
+def test_a_worker_runs_one_chunk_thread(inputs, cluster, tmp_path):
+    """After a block ran on a worker, the worker's block functions use one chunk thread (the in-process
+    default is every core)."""
+    run(inputs, tmp_path, cluster.scheduler_address)
+    with distributed.Client(cluster) as client:
+        assert set(client.run(blocks.chunk_threads).values()) == {1}
+    assert blocks.chunk_threads() >= 1
