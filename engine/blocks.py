@@ -131,17 +131,21 @@ def compute_block(job: BlockJob, inputs: Mapping[str, str], win: rio.Window, til
     return out, stats
 
 
-_LOCAL_DATASETS = threading.local()
+_DATASETS: dict = {}
+"""Thread id → (key → dataset): the input datasets each thread keeps open (:func:`read_block_cached`)."""
+_DATASETS_LOCK = threading.Lock()
 _CACHED_DATASETS = 16
 """Input datasets kept open per thread (least recently used closed first)."""
 
 
 def _cached_dataset(path: str):
-    """The dataset of ``path`` opened by this thread before (same file: size and modification time), else
-    opened now.  GDAL datasets are not shared between threads, so each thread has its own."""
-    cache = getattr(_LOCAL_DATASETS, "cache", None)
+    """The dataset of ``path`` opened by this thread before (same file: size, modification time, inode),
+    else opened now.  GDAL datasets are not shared between threads, so each thread has its own."""
+    ident = threading.get_ident()
+    cache = _DATASETS.get(ident)
     if cache is None:
-        cache = _LOCAL_DATASETS.cache = OrderedDict()
+        with _DATASETS_LOCK:
+            cache = _DATASETS.setdefault(ident, OrderedDict())
     try:
         st = os.stat(path)
         key = (path, st.st_size, st.st_mtime_ns, st.st_ino)
@@ -159,9 +163,13 @@ def _cached_dataset(path: str):
 
 
 def drop_cached_datasets() -> None:
-    """Close the datasets this thread keeps open (:func:`read_block_cached`)."""
-    cache = getattr(_LOCAL_DATASETS, "cache", None)
-    if cache:
+    """Close the input datasets every thread of this process keeps open (:func:`read_block_cached`): at the
+    end of a run, so no file (e.g. a deleted temporary input) stays open.  A block reading at this moment
+    keeps its dataset until its read is done."""
+    with _DATASETS_LOCK:
+        caches = list(_DATASETS.values())
+        _DATASETS.clear()
+    for cache in caches:
         cache.clear()
 
 
@@ -275,17 +283,24 @@ def run_block_job(job: BlockJob, inputs: Mapping[str, str], outputs, grid: rio.G
             written = rio.process_blocks(inputs, outputs, job.make_function(stats), grid, block_rows=block_rows,
                                          halo=halo, feedback=feedback, progress_range=progress_range)
             return written, stats
-        with ThreadPoolExecutor(max_workers=n, thread_name_prefix="tm-block") as pool:
-            submit = lambda win, tiles: pool.submit(compute_block, job, inputs, win, tiles)  # noqa: E731
-            written = _run(submit, n, inputs, outputs, grid, block_rows, halo, feedback, progress_range, stats,
-                           cancel=_cancel_and_wait)
+        try:
+            with ThreadPoolExecutor(max_workers=n, thread_name_prefix="tm-block") as pool:
+                submit = lambda win, tiles: pool.submit(compute_block, job, inputs, win, tiles)  # noqa: E731
+                written = _run(submit, n, inputs, outputs, grid, block_rows, halo, feedback, progress_range, stats,
+                               cancel=_cancel_and_wait)
+        finally:
+            drop_cached_datasets()
         return written, stats
     with _dask_client(spec) as client:
         n = max(1, sum(w.get("nthreads", 1) for w in client.scheduler_info().get("workers", {}).values()))
         inputs = dict(inputs)
         submit = lambda win, tiles: client.submit(compute_block, job, inputs, win, tiles, True, pure=False)  # noqa: E731
-        written = _run(submit, n, inputs, outputs, grid, block_rows, halo, feedback, progress_range, stats,
-                       cancel=client.cancel)
+        try:
+            written = _run(submit, n, inputs, outputs, grid, block_rows, halo, feedback, progress_range, stats,
+                           cancel=client.cancel)
+        finally:
+            with contextlib.suppress(Exception):  # the workers close this run's inputs (a long-lived cluster)
+                client.run(drop_cached_datasets)
     return written, stats
 
 

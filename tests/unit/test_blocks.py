@@ -260,6 +260,7 @@ def test_cached_datasets_see_a_rewritten_input(tmp_path):
         arrays, masks = blocks.read_block_cached({"x": path}, win)
         assert (arrays["x"] == value).all() and not masks["x"].any()
     blocks.drop_cached_datasets()
+    assert not blocks._DATASETS
 
 
 def test_a_worker_runs_one_chunk_thread(inputs, cluster, tmp_path):
@@ -268,4 +269,11 @@ def test_a_worker_runs_one_chunk_thread(inputs, cluster, tmp_path):
     run(inputs, tmp_path, cluster.scheduler_address)
     with distributed.Client(cluster) as client:
         assert set(client.run(blocks.chunk_threads).values()) == {1}
+        # the run's inputs are closed on the workers at its end (no file held open by a long-lived worker)
+        assert set(client.run(lambda: len(blocks._DATASETS)).values()) == {0}
     assert blocks.chunk_threads() >= 1
+
+
+def test_thread_pool_closes_its_inputs(inputs, tmp_path):
+    run(inputs, tmp_path, threads=2)
+    assert not blocks._DATASETS
