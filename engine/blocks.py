@@ -464,6 +464,7 @@ def _dask_client(spec: Scheduler):
         cluster_code.use_python_executable()
         with LocalCluster(n_workers=spec.workers, threads_per_worker=1, processes=True, host="127.0.0.1",
                           dashboard_address="127.0.0.1:0", silence_logs=40) as cluster, Client(cluster) as client:
+            _set_up_workers(client)
             yield client
         return
     try:
@@ -472,6 +473,14 @@ def _dask_client(spec: Scheduler):
         raise ClusterError(f"cannot reach the Dask scheduler at {spec.address}: {exc}") from exc
     try:
         cluster_code.upload(client)
+        _set_up_workers(client)
         yield client
     finally:
         client.close()
+
+
+def _set_up_workers(client) -> None:
+    """:func:`worker_setup` on every worker now (for any task of the run, e.g. the stand tiles); a worker
+    that joins later runs it with its first block (:func:`compute_block`)."""
+    with contextlib.suppress(Exception):
+        client.run(worker_setup)
