@@ -116,6 +116,7 @@ def remap_soil_table(table: SoilTable, codes: CodeList) -> SoilTable:
         kind=table.kind[idx],
         columns={name: values[idx] for name, values in table.columns.items()},
         source=f"{codes.source} → {table.source}",
+        bounds={name: (lo[idx], hi[idx]) for name, (lo, hi) in table.bounds.items()},
     )
 
 

@@ -33,6 +33,11 @@ def test_remapped_table_looks_metsakeskus_codes_up_as_their_soil():
     assert t.unknown_codes(np.array([60, 99, 11])) == [99]
     peat = t.lookup(np.array([60, 61, 67]), "natural_moisture_pct")
     assert np.all(peat == SOILS.row(14)["natural_moisture_pct"])
+    # the ranges go with the rows (the risk map's soil spread, E's range for the moisture)
+    assert set(t.bounds) == set(SOILS.bounds)
+    lo, hi = t.column_range("youngs_modulus_kpa")
+    sand = int(np.flatnonzero(t.codes == 12)[0])  # 12 karkea lajittunut maalaji → sand: E 10000–80000 kPa
+    assert (lo[sand], hi[sand]) == (10000.0, 80000.0)
 
 
 def test_a_code_list_mapping_to_a_missing_soil_is_refused(tmp_path):
