@@ -55,9 +55,10 @@ def rolling_coeff(sinkage, wheel_radius_m, deflection, params: ModelParameters =
     ``inf`` where :func:`rolling_geometry_ok` fails.
     """
     z = np.asarray(sinkage, float)
-    ok = rolling_geometry_ok(z, wheel_radius_m, deflection)
+    with np.errstate(invalid="ignore"):
+        radius = virtual_wheel_radius_m(z, wheel_radius_m, deflection)  # once: the check of
+    ok = (z >= 0) & (z < np.asarray(wheel_radius_m, float)) & ~np.isnan(radius)  # rolling_geometry_ok
     zs = np.where(ok, z, 0.0)
-    radius = virtual_wheel_radius_m(zs, wheel_radius_m, deflection)
     radius = np.where(ok & np.isfinite(radius) & (radius > 0), radius, np.inf)
     mu = params.tyre_internal_rolling + np.sqrt(zs / (2.0 * radius))
     return np.where(ok, mu, np.inf)
