@@ -137,6 +137,12 @@ def costsurface_help() -> str:
         "obstacles (summed height per metre, m/m) give μ_o (eq 3.4) and the highest obstacle (m) is "
         "no-go above the ground clearance (§3.1.2); lake ice follows table 3.7 (§3.2.6).</p>"
     ) + tr(
+        "<p><b>Moisture beyond eq 3.21</b> (docs/model.md): wetter than the soil's natural moisture, Young's "
+        "modulus falls towards the lower bound of the soil table's range (more sinkage, eq 3.19) and the unit "
+        "weight of the frictional bearing term becomes buoyant towards the wet end (liquid limit, or saturation: "
+        "the water-table correction); drier than natural, E rises towards the upper bound. At the natural "
+        "moisture every value is the soil table's.</p>"
+    ) + tr(
         "<p><b>Metsäkeskus stand data</b>: with <i>Soil codes are</i> (SOIL_CODE_LIST) = metsakeskus the soil "
         "codes are the soil types (field <code>soiltype</code>) of the Finnish Forest Centre's open forest data, "
         "mapped onto the soil table as listed in resources/metsakeskus_soiltypes.csv (docs/model.md); a stand "

@@ -27,6 +27,7 @@ from ..model import hydrology, soil_codes
 from ..model.errors import ModelInputError
 from ..model.moisture import moisture_from_dtw_pct
 from ..model.parameters import DEFAULTS
+from ..model.soil import ORGANIC
 from . import raster_io as rio
 from . import styling
 from .pipeline import Canceled, PipelineAlgorithm, RasterOutput
@@ -113,7 +114,8 @@ class WetnessAlgorithm(PipelineAlgorithm):
             "<p><b>Outputs</b>: DTW [m]; contributing area [ha] (the cell itself included); streams (1 = stream "
             "cell, 0 = other); with soil, the <b>soil water content</b> [%] for the cost surface's "
             "MOISTURE_RASTER: the soil's natural moisture where DTW ≥ the dry-ground DTW (default 1 m), rising "
-            "linearly to its liquid limit at DTW 0 (soils without a liquid limit keep the natural moisture).</p>"
+            "linearly to its wet end at DTW 0: the liquid limit, or, for soils without one, the saturated water "
+            "content of the soil table's unit weight and natural moisture (never drier than natural).</p>"
         ) + tr(
             "<p><b>Soil</b> as in the cost surface: a code raster, or polygons with a code field, codes of the "
             "soil table or (SOIL_CODE_LIST = metsakeskus) the soil types of the Finnish Forest Centre's stand "
@@ -263,8 +265,8 @@ class WetnessAlgorithm(PipelineAlgorithm):
                     req.drainage.source))
         safe = np.where(valid, codes, soils.codes[0])
         wet = moisture_from_dtw_pct(dtw, soils.lookup(safe, "natural_moisture_pct"),
-                                    soils.lookup(safe, "liquid_limit_pct"),
-                                    dry_dtw_m=req.dry_dtw_m)
+                                    soils.lookup(safe, "liquid_limit_pct"), soils.lookup(safe, "unit_weight_kn_m3"),
+                                    soils.lookup(safe, "kind") == ORGANIC, dry_dtw_m=req.dry_dtw_m)
         if water is not None:
             valid &= ~water  # water is not soil (the cost surface applies the ice rules there)
         return np.where(valid, wet, np.nan).astype(np.float32)

@@ -69,7 +69,8 @@ class Condition:
 
 CONDITIONS: Tuple[Condition, ...] = (
     Condition("moisture_pct", "%", 0.0, 1200.0, None, tr_noop("Soil water content"),
-              "§3.2.4, eq 3.21, table 3.6", "MOISTURE_PCT", "MOISTURE_RASTER"),
+              "§3.2.4, eq 3.21, table 3.6; E of eq 3.19, γ of eq 3.11 (water table)", "MOISTURE_PCT",
+              "MOISTURE_RASTER"),
     Condition("snow_depth_m", "m", 0.0, 20.0, 0.0, tr_noop("Snow depth"),
               "F_S eq 3.5–3.6; no-go §3.2.1; table 6.2", "SNOW_DEPTH_M", "SNOW_DEPTH_RASTER"),
     Condition("frost_depth_m", "m", 0.0, 10.0, 0.0, tr_noop("Frost depth"),

@@ -96,8 +96,11 @@ def member_soils(soils: SoilTable, members: int, seed: int, soil_spread: bool = 
         lo, hi = soils.column_range(name)
         values = lo + u * (hi - lo) if soil_spread else np.broadcast_to(soils.columns[name], (members, k))
         cols[name] = np.where(lo == hi, soils.columns[name], values).reshape(-1)  # no range: exactly the value
+    # the ranges go with the members: a member's E moves with the water content within table 3.5's range
+    # (model/effects/moisture.py); a drawn value lies within its range
+    bounds = {name: (np.tile(lo, members), np.tile(hi, members)) for name, (lo, hi) in soils.bounds.items()}
     return SoilTable(codes=np.arange(members * k, dtype=np.int64), names=list(soils.names) * members,
-                     kind=np.tile(soils.kind, members), columns=cols, source=soils.source)
+                     kind=np.tile(soils.kind, members), columns=cols, source=soils.source, bounds=bounds)
 
 
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)

@@ -134,6 +134,28 @@ class ModelParameters:
     moisture_theta_dry_deg: float = 30.0
     """θ of eq 3.21 at water content 0 (°); 0° at the liquid limit, linear between."""
 
+    # --- moisture beyond eq 3.21 (docs/model.md "Moisture, E and the water table"; not the paper's
+    # equations: §3.2.4 states the E effect without a relation, the rest is textbook soil mechanics) ---
+    water_unit_weight_kn_m3: float = 9.81
+    """γ_w, unit weight of water (kN/m³): the saturated water content and the buoyant unit weight."""
+    specific_gravity_mineral: float = 2.65
+    """G_s of the solids of mineral soils (quartz and feldspar, 2.6–2.7; Das, Principles of
+    Geotechnical Engineering, ch. 3 "Weight–volume relationships", table of specific gravities)."""
+    specific_gravity_organic: float = 1.5
+    """G_s of the solids of organic soils (peat, humus, mud; about 1.4–1.6 for peat: Das, ch. 3;
+    Hobbs 1986, Q. J. Eng. Geol. 19, 7–80)."""
+    youngs_wet_share: float = 1.0
+    """Share of the way from the soil table's E (natural moisture) to ``youngs_modulus_kpa_min`` (table
+    3.5's lower bound), in log E, reached at the wet end (liquid limit or saturation): E(s) =
+    E·(E_min/E)^(share·s).  0 keeps E as the paper does (§3.2.4 states the effect, gives no relation)."""
+    youngs_dry_share: float = 1.0
+    """Likewise towards ``youngs_modulus_kpa_max`` when drier than natural: E(d) = E·(E_max/E)^(share·d),
+    d = 1 − w/w_nat (oven-dry d = 1).  0 keeps E."""
+    water_table_share: float = 1.0
+    """Share of the buoyancy in the Nγ term of eq 3.10/3.11 at the wet end: γ_eff = γ − share·s·γ_w
+    (water table at the surface at s = 1; Meyerhof's water-table correction, Das, Principles of
+    Foundation Engineering, ch. 3 "Effect of water table on bearing capacity").  0 keeps γ."""
+
     # --- frost, §3.2.5 --------------------------------------------------------------
     tan_beta_peat: float = 0.9
     """Pressure spreading tanβ in frozen peat, eq 3.22 (Onninen 1992)."""

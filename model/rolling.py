@@ -11,8 +11,9 @@ square root (z + δ > 2r), the wheel cannot roll: :func:`rolling_geometry_ok` is
 the coefficient is ``inf`` (never NaN) and the cell is no-go (reason SINKAGE).
 
 Young's modulus and moisture: the paper says moisture "can be taken into account
-modifying Young's modulus" but gives no relation; this model does not modify E
-(the soil table's E is used as it is).
+modifying Young's modulus" but gives no relation; the E passed in here is the soil's at the
+cell's water content (:func:`model.moisture.moist_youngs_modulus_kpa`, docs/model.md
+"Moisture, E and the water table"): the soil table's at natural moisture.
 """
 
 from __future__ import annotations

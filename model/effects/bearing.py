@@ -2,9 +2,12 @@
 
 Safe wheel load W_imax = π·r²·(1.3·τ·N_c + 0.6·γ·r·Nγ) (eq 3.10; frictional soils eq 3.11,
 cohesive and organic eq 3.15/3.16 with N_c of eq 3.14, d = 0), τ = c + q·tanθ (eq 3.21,
-θ from the water content for cohesive soils only, seed-notes 13), all from :mod:`model.soil`.
+θ from the water content for cohesive soils only, seed-notes 13), all from :mod:`model.soil`;
+the γ of the Nγ term is buoyant where the soil is wetter than natural (the water-table correction,
+:mod:`.moisture`, docs/model.md "Moisture, E and the water table").
 BEARING_CAPACITY where an axle's wheel load exceeds it.  Evaluated once per soil row at the
-constant moisture; cohesive cells with their own moisture raster value cell by cell.
+constant moisture; cohesive cells with their own moisture raster value, and frictional cells whose
+raster value makes γ buoyant, cell by cell.
 Diagnostics: ``safe_load_<axle>_kn`` (NaN on nodata and frozen cells — the frost effect
 fills those — and +inf on water: not limited by soil).
 """
@@ -15,6 +18,7 @@ import numpy as np
 
 from .. import reasons
 from ..soil import COHESIVE, FRICTIONAL, moisture_angle_deg, n_gamma, safe_wheel_load_kn, skempton_nc
+from . import moisture
 from .block import Block, EffectResult, flat
 
 __all__ = ["evaluate", "theta_deg", "tan_theta_cells", "soil_strength_rows"]
@@ -60,7 +64,8 @@ def tan_theta_cells(b: Block, cells: np.ndarray) -> np.ndarray:
 
 
 def soil_strength_rows(b: Block) -> dict:
-    """Per soil row: cohesion c (kPa, 0 if empty), and for frictional soils γ (kN/m³) and Nγ (eq 3.12), else 0."""
+    """Per soil row: cohesion c (kPa, 0 if empty), and for frictional soils γ (kN/m³, at natural moisture: the
+    water content's γ is :mod:`.moisture`'s) and Nγ (eq 3.12), else 0."""
     def make():
         cols = b.soils.columns
         frictional = b.soils.kind == FRICTIONAL
@@ -76,22 +81,29 @@ def soil_strength_rows(b: Block) -> dict:
 def evaluate(b: Block) -> EffectResult:
     """The unfrozen safe wheel load of both axles and BEARING_CAPACITY where a wheel load exceeds it."""
     p, nan, inf = b.params, np.nan, np.inf
-    m, s = _moisture(b), soil_strength_rows(b)
+    m, s, st = _moisture(b), soil_strength_rows(b), moisture.state(b)
     wet = np.zeros(0, dtype=np.intp)
     if m["wet_cell"] is not None:
-        wet = np.flatnonzero(m["wet_cell"] & b.need_soil & ~b.frozen)
-    tan_theta_w = tan_theta_cells(b, wet) if wet.size else None
+        own = m["wet_cell"] & b.need_soil
+        if st["unit_weight_cells"][0].size:  # and the frictional cells whose water content makes γ buoyant
+            own = own.copy()
+            flat(own)[st["unit_weight_cells"][0]] = True
+        wet = np.flatnonzero(own & ~b.frozen)
+    if wet.size:
+        rows_w = flat(b.row).take(wet)
+        tan_theta_w, gamma_w = tan_theta_cells(b, wet), moisture.unit_weight_of(b, wet)
+        ngamma_w = s["n_gamma"].take(rows_w)
     reason, diag = np.zeros(b.shape, np.uint16), {}
     for which, g in b.axles.items():
         q, r = g["contact_pressure_kpa"], g["contact_radius_m"]
         nc = skempton_nc(g["short_side_m"], g["long_side_m"], 0.0, p)
         tau = s["cohesion_kpa"] + q * m["tan_theta_rows"]  # eq 3.21
-        safe_rows = safe_wheel_load_kn(r, tau, nc, s["unit_weight_kn_m3"], s["n_gamma"], p)
+        safe_rows = safe_wheel_load_kn(r, tau, nc, st["unit_weight_rows"], s["n_gamma"], p)
         safe = b.gather(b.per_ground(safe_rows, frozen=nan, nodata=nan, nodata_frozen=nan, water=inf,
                                      water_nodata=nan))
-        if wet.size:  # cohesive soil at the cell's own water content: eq 3.16 with τ of eq 3.21
-            tau_w = s["cohesion_kpa"].take(flat(b.row).take(wet)) + q * tan_theta_w
-            flat(safe)[wet] = safe_wheel_load_kn(r, tau_w, nc, 0.0, 0.0, p)
+        if wet.size:  # the cell's own water content: τ of eq 3.21 (cohesive), buoyant γ (frictional)
+            tau_w = s["cohesion_kpa"].take(rows_w) + q * tan_theta_w
+            flat(safe)[wet] = safe_wheel_load_kn(r, tau_w, nc, gamma_w, ngamma_w, p)
         reason |= (g["wheel_load_kn"] > safe) * np.uint16(reasons.BEARING_CAPACITY)  # NaN, inf never fail
         diag[f"safe_load_{which}_kn"] = safe
     return EffectResult(reason=reason, diagnostics=diag)

@@ -1,7 +1,8 @@
 """Frozen ground, eq 3.22-3.23 (§3.2.5, seed-notes 14): the frost plate carries the wheel.
 
 On frozen soil cells (frost depth ≥ ``frozen_min_depth_m``) the safe wheel load is
-K × eq 3.10 with N_c of eq 3.23, τ of the soil below (eq 3.21 at the cell's moisture),
+K × eq 3.10 with N_c of eq 3.23, τ of the soil below (eq 3.21 at the cell's moisture) and the γ of
+its Nγ term at the cell's moisture (buoyant where wetter than natural, :mod:`.moisture`),
 d = the cell's frost depth and tanβ of the soil table (defaults 0.9 peat, 1.0 mineral):
 :func:`model.frost.frozen_safe_wheel_load_kn`, cell by cell.  BEARING_CAPACITY where an
 axle's wheel load exceeds it.  (The rolling coefficient 0.06 of frozen ground is part of
@@ -15,6 +16,7 @@ import numpy as np
 from .. import reasons
 from ..frost import frozen_safe_wheel_load_kn
 from ..soil import ORGANIC
+from . import moisture
 from .bearing import soil_strength_rows, tan_theta_cells
 from .block import Block, EffectResult, flat
 
@@ -39,7 +41,7 @@ def evaluate(b: Block) -> EffectResult:
     tan_beta = tan_beta_rows(b).take(rows)
     s = soil_strength_rows(b)
     cohesion = s["cohesion_kpa"].take(rows)
-    gamma, ngamma = s["unit_weight_kn_m3"].take(rows), s["n_gamma"].take(rows)
+    gamma, ngamma = moisture.unit_weight_of(b, cells), s["n_gamma"].take(rows)
     tan_theta = tan_theta_cells(b, cells)
     reason, diag = np.zeros(cells.size, np.uint16), {}
     for which, g in b.axles.items():

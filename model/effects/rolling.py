@@ -4,7 +4,10 @@ Unfrozen soil: sinkage z = q·b/E (eq 3.19), μ_R with the virtual wheel (eq 2.7
 SINKAGE where the wheel cannot roll (:mod:`model.rolling`); frozen ground μ_R = 0.06
 (§3.2.5.2, :func:`model.frost.frozen_rolling_coeff`); ice μ_R = 0.015 (§3.2.6,
 :func:`model.ice.ice_rolling_coeff`).  F_R = Σ over the axles of n·μ_R·W (eq 3.17, 3.20).
-Everything depends only on the ground, so it is evaluated once per ground row.
+Young's modulus is the soil's at the cell's water content (:mod:`.moisture`, docs/model.md "Moisture,
+E and the water table"): the table's at natural moisture.  Everything depends only on the ground, so
+it is evaluated once per ground row, except the cells of a moisture raster whose own water content
+moves E (evaluated cell by cell).
 Diagnostics: ``rolling_coeff_<axle>`` and ``sinkage_<axle>_m`` (NaN on nodata).
 """
 
@@ -16,7 +19,8 @@ from .. import reasons
 from ..frost import frozen_rolling_coeff
 from ..ice import ice_rolling_coeff
 from ..rolling import rolling_coeff, rolling_geometry_ok, sinkage_m, total_rolling_resistance_kn
-from .block import Block, EffectResult
+from . import moisture
+from .block import Block, EffectResult, flat
 
 __all__ = ["evaluate"]
 
@@ -25,12 +29,20 @@ def evaluate(b: Block) -> EffectResult:
     """F_R (kN), SINKAGE and the per-axle μ_R and sinkage of every cell of ``b``."""
     p, nan = b.params, np.nan
     mu_frozen, mu_ice = frozen_rolling_coeff(p), ice_rolling_coeff(p)
-    youngs = b.soils.columns["youngs_modulus_kpa"]
-    mus, loads, counts, diag = [], [], [], {}
+    st = moisture.state(b)
+    youngs = st["youngs_rows"]
+    own = _own_youngs(b, st)  # (cells, E) of the raster cells with their own E, or None
+    mus, loads, counts, diag, own_mu, own_z, own_stuck = [], [], [], {}, [], [], None
     stuck = np.zeros(b.n_rows + 5, dtype=bool)
     for which, g in b.axles.items():
         r, defl = g["wheel_radius_m"], g["deflection_m"]
         z = sinkage_m(g["contact_pressure_kpa"], g["tyre_width_m"], youngs)
+        if own is not None:  # eq 3.19, 3.18 at the cell's own E
+            z_c = sinkage_m(g["contact_pressure_kpa"], g["tyre_width_m"], own[1])
+            mu_c = rolling_coeff(z_c, r, defl, p)  # inf exactly where the wheel cannot roll
+            own_mu.append(mu_c)
+            own_z.append(z_c)
+            own_stuck = np.isinf(mu_c) if own_stuck is None else own_stuck | np.isinf(mu_c)
         mu = rolling_coeff(z, r, defl, p)
         stuck[:b.n_rows] |= ~rolling_geometry_ok(z, r, defl)  # soil rows only, never frozen ones
         # nodata cells roll as on a hard surface of the soil (μ at z = 0) but report NaN
@@ -43,5 +55,22 @@ def evaluate(b: Block) -> EffectResult:
         diag[f"sinkage_{which}_m"] = b.gather(
             b.per_ground(z, frozen=0.0, nodata=nan, nodata_frozen=nan, water=0.0, water_nodata=nan))
     f_rows = total_rolling_resistance_kn(mus, loads, counts)
+    resistance = b.gather(f_rows)
     reason = np.where(stuck, np.uint16(reasons.SINKAGE), np.uint16(0)).take(b.cell_row)
-    return EffectResult(resistance_kn=b.gather(f_rows), reason=reason, diagnostics=diag)
+    if own is not None:
+        cells = own[0]
+        flat(resistance)[cells] = total_rolling_resistance_kn(own_mu, loads, counts)  # eq 3.17, 3.20
+        flat(reason)[cells] = np.where(own_stuck, np.uint16(reasons.SINKAGE), np.uint16(0))
+        for which, mu_c, z_c in zip(b.axles, own_mu, own_z):
+            flat(diag[f"rolling_coeff_{which}"])[cells] = mu_c
+            flat(diag[f"sinkage_{which}_m"])[cells] = z_c
+    return EffectResult(resistance_kn=resistance, reason=reason, diagnostics=diag)
+
+
+def _own_youngs(b: Block, st: dict):
+    """(flat cells, E) of the unfrozen soil cells whose moisture-raster value gives them their own E, or None."""
+    if st["youngs_cells"] is None or not st["youngs_cells"][0].size:
+        return None
+    cells, e = st["youngs_cells"]
+    keep = ~flat(b.frozen).take(cells)  # frozen ground rolls at 0.06 whatever the soil (§3.2.5.2)
+    return (cells[keep], e[keep]) if keep.any() else None

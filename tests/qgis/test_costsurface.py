@@ -31,6 +31,9 @@ NROWS, NCOLS = 6, 8
 SAND, GRAVEL, MUDDY_CLAY, PEAT = 3, 2, 10, 14
 # one soil per row; columns 6-7 are a lake (soil nodata = 0 there)
 ROW_SOIL = [SAND, MUDDY_CLAY, PEAT, PEAT, SAND, GRAVEL]
+# water content per row: the natural moisture of the soil table, except muddy clay above its liquid limit
+# (150 % > 102.5 %) and the second sand row beyond saturation (40 % > w_sat 30.0 %)
+ROW_MOISTURE = [15.0, 150.0, 800.0, 800.0, 40.0, 10.0]
 MACHINE = load_presets()["jd1110d"]
 SOILS = load_soil_table()
 W_TOTAL_KN = MACHINE.total_mass_kg * 9.81 / 1000.0  # (20467 + 8500 + 1753) · 9.81 / 1000 = 301.36 kN
@@ -78,6 +81,10 @@ def soil_array():
     return soil
 
 
+def moisture_array():
+    return np.array([[w] * NCOLS for w in ROW_MOISTURE], "float32")
+
+
 @pytest.fixture
 def data(tmp_path):
     d = {}
@@ -87,6 +94,7 @@ def data(tmp_path):
     frost = np.zeros((NROWS, NCOLS), "float32")
     frost[2] = 0.30  # row 2: peat frozen 30 cm
     d["frost"] = make_raster(tmp_path / "frost.tif", frost, nodata=-9999.0)
+    d["moisture"] = make_raster(tmp_path / "moisture.tif", moisture_array(), nodata=-9999.0)
     d["water"] = make_polygons(tmp_path / "water.gpkg", [cells(6, 8, 0, NROWS)])
     # forbidden: an empty coefficient (NULL) on columns 0-1 of rows 4-5
     d["forbid"] = make_polygons(tmp_path / "forbid.gpkg", [cells(0, 2, 4, 6)], {"coef": (ogr.OFTReal, [None])})
@@ -96,7 +104,7 @@ def data(tmp_path):
 
 def params(d, **extra):
     t = d["tmp"]
-    p = {"DEM": d["dem"], "SOIL": d["soil"], "PRESET": "jd1110d", "MOISTURE_PCT": 150.0,
+    p = {"DEM": d["dem"], "SOIL": d["soil"], "PRESET": "jd1110d", "MOISTURE_RASTER": d["moisture"],
          "FROST_DEPTH_RASTER": d["frost"], "WATER": d["water"], "ICE_BLUE_CM": 40.0,
          "DISADVANTAGE": d["forbid"], "DISADVANTAGE_FIELD": '"coef"',
          "OUTPUT_RESISTANCE": str(t / "res.tif"), "OUTPUT_FRICTION": str(t / "fric.tif"),
@@ -193,6 +201,15 @@ def test_cells_by_hand(run_alg, data):
     assert read(out["OUTPUT_ROLLING_COEFF"], 2)[2, 2] == pytest.approx(0.06)
     assert read(out["OUTPUT_SINKAGE"], 1)[2, 2] == 0.0
 
+    # sand beyond saturation (row 4: 40 % > w_sat 30.0 %, docs/model.md "Moisture, E and the water table"):
+    # γ buoyant 16.65 − 9.81 = 6.84 kN/m³ in eq 3.11 → front 49.374·6.84/16.65 = 20.28 kN < 30.1: no-go;
+    # E at table 3.5's lower bound 10000 kPa → rear sinkage q·b/E (eq 3.19)
+    assert reason[4, 2] == reasons.BEARING_CAPACITY and np.isnan(res[4, 2])
+    assert read(out["OUTPUT_SAFE_LOAD"], 1)[4, 2] == pytest.approx(safe_sand[0] * 6.84 / 16.65, rel=1e-5)
+    g_rear = axle_geometry(MACHINE, "rear")
+    assert read(out["OUTPUT_SINKAGE"], 2)[4, 2] == pytest.approx(g_rear["contact_pressure_kpa"] * 0.71 / 10000.0,
+                                                                 rel=1e-5)
+
     # lake (columns 6-7, soil nodata there): 40 cm blue ice carries 7.0 t (table 3.7) < 30.72 t → ICE only
     assert np.all(reason[:, 6:] == reasons.ICE) and np.all(np.isnan(res[:, 6:]))
 
@@ -211,7 +228,8 @@ def test_whole_raster_matches_the_model(run_alg, data):
     frost = read(data["frost"])
     dis = np.ones(soil.shape)
     dis[4:, :2] = np.inf
-    cond = CellConditions(soil_code=soil, moisture_pct=150.0, frost_depth_m=frost, water=water, ice_blue_cm=40.0,
+    cond = CellConditions(soil_code=soil, moisture_pct=moisture_array(), frost_depth_m=frost, water=water,
+                          ice_blue_cm=40.0,
                           disadvantage=dis, nodata=(soil == 0) & ~water)
     r = horizontal_resistance(MACHINE, cond, SOILS)
     expect = np.where(r.reason == 0, r.resistance_kn, np.nan)

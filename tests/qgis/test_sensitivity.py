@@ -31,10 +31,12 @@ def test_csv_and_html(run_alg, tmp_path):
     assert q == sorted(q) and q[0] < q[-1]  # higher pressure → higher contact pressure
     fb = [float(r["resistance_kn"]) for r in by["SNOW_DEPTH_M"]]
     assert fb == sorted(fb) and fb[0] < fb[-1]  # deeper snow → higher F_b
-    # moisture on a frictional sand: nothing changes (θ of eq 3.21 is for cohesive soils)
-    for key in CONTRACT[3:11]:
-        assert len({r[key] for r in by["MOISTURE_PCT"]}) == 1, key
-    assert {r["elasticity"] for r in by["MOISTURE_PCT"]} <= {"0", ""}
+    # moisture on a frictional sand: θ of eq 3.21 is for cohesive soils, but E moves within table 3.5's range
+    # (docs/model.md "Moisture, E and the water table"): wetter sand sinks deeper; the wheel load stays
+    moist = by["MOISTURE_PCT"]
+    z = [float(r["sinkage_m"]) for r in moist]
+    assert z == sorted(z) and z[0] < z[-1]
+    assert len({r["wheel_load_kn"] for r in moist}) == 1
     assert len(by["COHESION_KPA"]) == 1  # no cohesion on sand: single unchanged row
     page = (tmp_path / "s.html").read_text(encoding="utf-8")
     assert "<svg" in page and "Elasticities at the base" in page

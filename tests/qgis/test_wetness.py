@@ -95,17 +95,52 @@ def test_moisture_from_metsakeskus_stands_with_drainage(run_alg, dem, tmp_path):
     assert not nd.any()
     mud, clay = SOILS.row(12), SOILS.row(8)
     nat, ll = mud["natural_moisture_pct"], mud["liquid_limit_pct"]  # 260 % and 125 %: wet end = 260 %
+    gamma = mud["unit_weight_kn_m3"]
     r = 20
     # undrained mineral soil (1): the DEM's DTW as it is
     for c in range(10):
-        assert w[r, c] == pytest.approx(float(moisture_from_dtw_pct(dtw[r, c], nat, ll)), rel=1e-5)
+        assert w[r, c] == pytest.approx(float(moisture_from_dtw_pct(dtw[r, c], nat, ll, gamma, True)), rel=1e-5)
     # lean clay: natural 52.5 % above its liquid limit 40 %: never drier than natural, so 52.5 % throughout
     assert np.allclose(w[:, 10:20], max(clay["natural_moisture_pct"], clay["liquid_limit_pct"]))
     # undrained mire (6): at the water table → the wet end everywhere
     assert np.allclose(w[:, 20:31], max(nat, ll))
     # drained peatland forest (9): DTW + 0.4 m
     for c in range(31, NC):
-        assert w[r, c] == pytest.approx(float(moisture_from_dtw_pct(dtw[r, c] + 0.4, nat, ll)), rel=1e-5)
+        assert w[r, c] == pytest.approx(float(moisture_from_dtw_pct(dtw[r, c] + 0.4, nat, ll, gamma, True)),
+                                        rel=1e-5)
+
+
+def test_drainage_dries_a_fine_till_hollow(run_alg, dem, tmp_path):
+    """Two stands of fine till (21 hienoainesmoreeni → silty till) across the channel: the north one undrained
+    mineral soil (1), the south one drained (3: DTW + 0.3 m).  Silty till has no liquid limit: its wet end is
+    the saturated water content, γ_d = 19.15/1.225 = 15.633 kN/m³, w_sat = 9.81/15.633 − 1/2.65 = 25.017 %."""
+    half = NR // 2
+    stands = make_polygons(tmp_path / "stands.gpkg", [ring(0, NC, 0, half), ring(0, NC, half, NR)],
+                           {"standid": (ogr.OFTInteger, [1, 2]), "soiltype": (ogr.OFTInteger, [21, 21]),
+                            "drainagestate": (ogr.OFTInteger, [1, 3])})
+    res = run_alg("wetness", {"DEM": dem, "STREAM_AREA_HA": 0.5, "SOIL_VECTOR": stands, "SOIL_FIELD": "soiltype",
+                              "SOIL_CODE_LIST": "metsakeskus", "OUTPUT_DTW": "TEMPORARY_OUTPUT",
+                              "OUTPUT_FLOW_ACCUMULATION": "TEMPORARY_OUTPUT", "OUTPUT_STREAMS": "TEMPORARY_OUTPUT",
+                              "OUTPUT_MOISTURE": str(tmp_path / "m.tif")})
+    w, _ = read(res["OUTPUT_MOISTURE"])
+    dtw, _ = read(res["OUTPUT_DTW"])
+    till = SOILS.row(15)
+
+    def expected(d):
+        return float(moisture_from_dtw_pct(d, till["natural_moisture_pct"], till["liquid_limit_pct"],
+                                           till["unit_weight_kn_m3"], False))
+
+    assert expected(0.0) == pytest.approx(25.017415, rel=1e-6)
+    channel = NC // 2
+    for r in range(NR):
+        drained = r >= half
+        assert w[r, channel] == pytest.approx(expected(dtw[r, channel] + (0.3 if drained else 0.0)), rel=1e-5)
+    wet_north = [r for r in range(half) if dtw[r, channel] == 0.0]
+    wet_south = [r for r in range(half, NR) if dtw[r, channel] == 0.0]
+    assert wet_north and wet_south  # the stream runs through both stands
+    assert w[wet_north[0], channel] == pytest.approx(25.017415, rel=1e-5)  # undrained: saturated
+    assert w[wet_south[0], channel] == pytest.approx(22.5 + 0.7 * (25.017415 - 22.5), rel=1e-5)  # drained: drier
+    assert np.all(w[:, :channel - 2] == pytest.approx(22.5))  # the slopes are dry ground: natural moisture
 
 
 def test_unknown_metsakeskus_code_names_code_and_layer(run_alg, dem, tmp_path):

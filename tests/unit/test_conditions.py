@@ -36,7 +36,8 @@ def test_ranges_defaults_and_parameter_names_are_consistent():
         assert condition(c.name) is c and all(condition(p) is c for p in c.parameters)
     with pytest.raises(KeyError, match="unknown condition"):
         condition("SOIL")
-    assert feeds_by_parameter()["MOISTURE_RASTER"] == "§3.2.4, eq 3.21, table 3.6"
+    assert feeds_by_parameter()["MOISTURE_RASTER"] == ("§3.2.4, eq 3.21, table 3.6; E of eq 3.19, γ of eq 3.11 "
+                                                       "(water table)")
     assert set(feeds_by_parameter()) == set(params)
 
 

@@ -99,8 +99,51 @@ def test_bearing_moisture_raster_eq_3_21(soils):
     assert np.all(np.diff(safe[:5]) < 0)  # wetter → weaker
     assert safe[4] == pytest.approx(40.012481, rel=1e-6)  # at the liquid limit θ = 0: τ = c
     assert safe[5] == pytest.approx(40.012481, rel=1e-6)  # NaN → the natural moisture
-    r = bearing.evaluate(block(soils, soil_code=SAND, moisture_pct=np.array([[0.0, 50.0]])))
-    assert r.diagnostics["safe_load_front_kn"][0, 0] == r.diagnostics["safe_load_front_kn"][0, 1]  # §3.2.4
+    # sand: θ stays 0 (§3.2.4) and dry sand keeps γ; at saturation (w_sat 30.0 %, 50 % is beyond it) the
+    # water table at the surface makes γ buoyant: 49.374361·(16.65 − 9.81)/16.65 = 20.283521 kN
+    r = bearing.evaluate(block(soils, soil_code=SAND, moisture_pct=np.array([[0.0, np.nan, 50.0]])))
+    safe = r.diagnostics["safe_load_front_kn"][0]
+    assert safe[0] == safe[1] == pytest.approx(49.374361, rel=1e-6)
+    assert safe[2] == pytest.approx(20.283521, rel=1e-6)
+
+
+SILTY_TILL, SANDY_TILL = 15, 17
+
+
+def test_wet_fine_till_hollow_fails_where_coarse_till_carries(soils):
+    # rear bogie r = 0.290912 m (rounded: 1e-5), π r² = 0.265873 m², W = 45.2236 kN; eq 3.11 π r²·0.6·γ·r·Nγ:
+    # silty till φ 32° (Nγ 56.624): dry γ 19.15 → 50.3217 kN (go), saturated γ 19.15 − 9.81 = 9.34 → 24.5433 kN
+    # (no-go); sandy till φ 37.5° (Nγ 152.996): saturated γ 9.84 → 69.8652 kN (go)
+    till = np.array([[SILTY_TILL, SILTY_TILL, SANDY_TILL]])
+    w = np.array([[22.5, 30.0, 30.0]])  # silty till natural, and both tills beyond saturation (25.0 %, 18.4 %)
+    r = bearing.evaluate(block(soils, soil_code=till, moisture_pct=w))
+    np.testing.assert_allclose(r.diagnostics["safe_load_rear_kn"][0], [50.321706, 24.543328, 69.865168], rtol=1e-5)
+    assert list(bits(r, (1, 3))[0]) == [0, reasons.BEARING_CAPACITY, 0]
+    # half way from natural to saturated (s = 0.5): γ = 19.15 − 0.5·9.81 = 14.245 → 37.4325 kN, no-go too
+    w_half = 22.5 + 0.5 * (25.017415 - 22.5)
+    r = bearing.evaluate(block(soils, soil_code=np.array([[SILTY_TILL]]), moisture_pct=np.array([[w_half]])))
+    assert r.diagnostics["safe_load_rear_kn"][0, 0] == pytest.approx(50.321706 * 14.245 / 19.15, rel=1e-5)
+    # the same as a constant: one value per soil row
+    r = bearing.evaluate(block(soils, soil_code=till, moisture_pct=30.0))
+    np.testing.assert_allclose(r.diagnostics["safe_load_rear_kn"][0, 1:], [24.543328, 69.865168], rtol=1e-5)
+
+
+def test_rolling_on_wet_and_dry_sand_by_hand(soils):
+    # sand E 45000 kPa in 10000–80000 (table 3.5), natural 15 %, saturated 30.020908 %: half way wet (s = 0.5)
+    # E = 45000·(10000/45000)^0.5 = 21213.203 kPa, rear z = 170.0949·0.71/21213.203 = 0.0056930 m (eq 3.19);
+    # half way dry (7.5 %, d = 0.5) E = √(45000·80000) = 60000 kPa, z = 0.0020128 m
+    w = np.array([[15.0 + 0.5 * 15.020908, 7.5, 15.0]])
+    r = rolling.evaluate(block(soils, soil_code=np.array([[SAND, SAND, SAND]]), moisture_pct=w))
+    z = r.diagnostics["sinkage_rear_m"][0]
+    np.testing.assert_allclose(z, [170.0949 * 0.71 / 21213.203, 170.0949 * 0.71 / 60000.0, 0.00268371893],
+                               rtol=1e-5)
+    mu = r.diagnostics["rolling_coeff_rear"][0]
+    assert mu[0] > mu[2] > mu[1] and r.resistance_kn[0, 0] > r.resistance_kn[0, 2] > r.resistance_kn[0, 1]
+    assert r.resistance_kn[0, 2] == pytest.approx(13.745132, rel=1e-6)  # natural: the table's E
+    # a till has no range of E in the table: its rolling does not change with moisture
+    r = rolling.evaluate(block(soils, soil_code=np.array([[SANDY_TILL, SANDY_TILL]]),
+                               moisture_pct=np.array([[12.5, 18.0]])))
+    assert r.resistance_kn[0, 0] == r.resistance_kn[0, 1]
 
 
 def test_bearing_leaves_frozen_cells_to_frost_and_water_unlimited(soils):

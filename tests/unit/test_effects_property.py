@@ -19,6 +19,13 @@ from terrain_mobility.model import reasons
 from terrain_mobility.model.frost import frozen_rolling_coeff, frozen_safe_wheel_load_kn
 from terrain_mobility.model.ice import ice_passable, ice_rolling_coeff
 from terrain_mobility.model.machine import Machine, axle_geometry, net_power_kw, total_weight_kn
+from terrain_mobility.model.moisture import (
+    buoyant_unit_weight_kn_m3,
+    dryness_fraction,
+    moist_youngs_modulus_kpa,
+    saturation_fraction,
+    wet_end_moisture_pct,
+)
 from terrain_mobility.model.obstacle import obstacle_passable, obstacle_resistance_kn
 from terrain_mobility.model.parameters import DEFAULTS
 from terrain_mobility.model.rolling import rolling_coeff, rolling_geometry_ok, sinkage_m
@@ -48,7 +55,21 @@ P = DEFAULTS
 def _soil(soils, code):
     i = int(soils.index(np.array([code]))[0])
     cols = {k: float(v[i]) for k, v in soils.columns.items()}
+    lo, hi = soils.column_range("youngs_modulus_kpa")
+    cols.update(youngs_modulus_kpa_min=float(lo[i]), youngs_modulus_kpa_max=float(hi[i]))
     return int(soils.kind[i]), cols
+
+
+def _moist(kind, cols, w):
+    """E (eq 3.19) and γ of the Nγ term (eq 3.11) at water content ``w`` (docs/model.md "Moisture, E and
+    the water table"), the cell alone: s, d from the soil's w_nat and wet end (LL or w_sat)."""
+    w_nat = cols["natural_moisture_pct"]
+    w_wet = float(wet_end_moisture_pct(w_nat, cols["liquid_limit_pct"], cols["unit_weight_kn_m3"], kind == ORGANIC))
+    s, d = float(saturation_fraction(w, w_nat, w_wet)), float(dryness_fraction(w, w_nat))
+    e = float(moist_youngs_modulus_kpa(cols["youngs_modulus_kpa"], cols["youngs_modulus_kpa_min"],
+                                       cols["youngs_modulus_kpa_max"], s, d))
+    gamma = float(buoyant_unit_weight_kn_m3(np.nan_to_num(cols["unit_weight_kn_m3"]), s)) if kind == FRICTIONAL else 0.0
+    return e, gamma
 
 
 def _axle(g, kind, cols, c, frozen_m):
@@ -58,7 +79,7 @@ def _axle(g, kind, cols, c, frozen_m):
     w = cols["natural_moisture_pct"] if np.isnan(w) else w
     theta = float(moisture_angle_deg(w, cols["liquid_limit_pct"])) if kind == COHESIVE else 0.0
     tau = np.nan_to_num(cols["cohesion_kpa"]) + q * np.tan(np.radians(theta))  # eq 3.21
-    gamma = np.nan_to_num(cols["unit_weight_kn_m3"]) if kind == FRICTIONAL else 0.0
+    youngs, gamma = _moist(kind, cols, w)
     ngamma = float(n_gamma(np.nan_to_num(cols["friction_angle_deg"]))) if kind == FRICTIONAL else 0.0
     if frozen_m is not None:  # eq 3.22-3.23
         tan_beta = cols["tan_beta"]
@@ -67,7 +88,7 @@ def _axle(g, kind, cols, c, frozen_m):
         safe = frozen_safe_wheel_load_kn(r, g["short_side_m"], g["long_side_m"], frozen_m, tan_beta, tau, gamma,
                                          ngamma=ngamma)
         return frozen_rolling_coeff(), 0.0, float(safe), False
-    z = float(sinkage_m(q, g["tyre_width_m"], cols["youngs_modulus_kpa"]))  # eq 3.19
+    z = float(sinkage_m(q, g["tyre_width_m"], youngs))  # eq 3.19
     mu = float(rolling_coeff(z, g["wheel_radius_m"], g["deflection_m"]))  # eq 3.18
     stuck = not bool(rolling_geometry_ok(z, g["wheel_radius_m"], g["deflection_m"]))
     nc = skempton_nc(g["short_side_m"], g["long_side_m"])  # eq 3.14

@@ -44,6 +44,11 @@ def test_soil_draws_are_uniform_in_the_range_per_member_and_class():
     assert np.all(phi[:, boulder] == 42.0)  # no range: the value in every member
     stefan = st.columns["stefan_k"].reshape(400, k)
     assert np.all(stefan == soils.columns["stefan_k"])
+    # each member carries the table's ranges (E moves with the water content within them)
+    lo, hi = st.column_range("youngs_modulus_kpa")
+    assert np.all(lo.reshape(400, k) == soils.column_range("youngs_modulus_kpa")[0])
+    youngs = st.columns["youngs_modulus_kpa"].reshape(400, k)
+    assert np.all((lo.reshape(400, k) <= youngs) & (youngs <= hi.reshape(400, k)))
     same = member_soils(soils, 400, seed=3, soil_spread=False)
     assert np.array_equal(same.columns["friction_angle_deg"].reshape(400, k)[7], soils.columns["friction_angle_deg"],
                           equal_nan=True)

@@ -20,7 +20,7 @@ from terrain_mobility.model.sensitivity import (
 from terrain_mobility.model.soil import load_soil_table
 from terrain_mobility.model.terrain import CellConditions, horizontal_resistance
 
-SAND, LEAN_CLAY = 3, 8
+SAND, SILT, LEAN_CLAY = 3, 5, 8
 
 
 @pytest.fixture(scope="module")
@@ -80,15 +80,29 @@ def test_elasticity_by_hand():
 
 
 def test_parameters_that_do_not_matter_show_zero_change(soils):
-    rows = sensitivity_table(Machine(), soils, BaseCondition(SAND), ["MOISTURE_PCT", "COHESION_KPA"])
+    # silt: frictional (θ of eq 3.21 is for cohesive soils only, §3.2.4), natural moisture = liquid limit 35 %
+    # (no wet end above natural: γ stays), no range of E in the table (E stays)
+    rows = sensitivity_table(Machine(), soils, BaseCondition(SILT), ["MOISTURE_PCT"])
     moist = _block(rows, "MOISTURE_PCT")
-    assert len(moist) == 11  # natural moisture 15 % ± 50 % in 5 steps each side
-    assert moist[0]["value"] == pytest.approx(7.5) and moist[-1]["value"] == pytest.approx(22.5)
-    for key in OUTPUTS:  # θ of eq 3.21 applies to cohesive soils only (§3.2.4)
+    assert len(moist) == 11  # natural moisture 35 % ± 50 % in 5 steps each side
+    assert moist[0]["value"] == pytest.approx(17.5) and moist[-1]["value"] == pytest.approx(52.5)
+    for key in OUTPUTS:
         assert len({round(r[key], 12) for r in moist}) == 1, key
         assert all(r["elasticity_" + key] == 0 or math.isnan(r["elasticity_" + key]) for r in moist)
+    rows = sensitivity_table(Machine(), soils, BaseCondition(SAND), ["COHESION_KPA"])
     coh = _block(rows, "COHESION_KPA")  # sand has no cohesion: a single, unchanged row
     assert [r["value"] for r in coh] == [0.0]
+
+
+def test_wetter_sand_sinks_deeper_and_carries_less(soils):
+    # sand: natural 15 %, saturated 30.0 %, E 45000 kPa in 10000–80000 (docs/model.md "Moisture, E and the
+    # water table"): 7.5 % (d = 0.5) E = √(45000·80000) = 60000 kPa; 22.5 % (s = 0.4993) E ≈ √(45000·10000)
+    rows = _block(sensitivity_table(Machine(), soils, BaseCondition(SAND), ["MOISTURE_PCT"]), "MOISTURE_PCT")
+    sinkage = [r["sinkage_m"] for r in rows]
+    margin = [r["safe_load_margin"] for r in rows]
+    assert np.all(np.diff(sinkage) > 0) and np.all(np.diff(margin[5:]) < 0) and len(set(margin[:6])) == 1
+    assert rows[0]["sinkage_m"] == pytest.approx(170.0949 * 0.71 / 60000.0, rel=1e-5)  # the rear bogie, eq 3.19
+    assert rows[5]["sinkage_m"] == pytest.approx(170.0949 * 0.71 / 45000.0, rel=1e-5)
 
 
 def test_signs_where_parameters_matter(soils):

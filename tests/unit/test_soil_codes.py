@@ -63,20 +63,27 @@ def test_drainage_moves_the_dtw_undrained_mire_wettest():
     assert e.value.value == [4] and e.value.field == "drainage_state"
 
 
-def test_moisture_runs_from_natural_to_liquid_limit():
+def test_moisture_runs_from_natural_to_the_wet_end():
     dtw = np.array([0.0, 0.25, 0.5, 1.0, 3.0, np.nan])
+
+    def moisture(soil, d=dtw):
+        return moisture_from_dtw_pct(d, soil["natural_moisture_pct"], soil["liquid_limit_pct"],
+                                     soil["unit_weight_kn_m3"], soil["kind"] == "organic")
+
     silt = SOILS.row(5)  # natural 35, LL 35
     clay = SOILS.row(9)  # rich clay: natural 85 > LL 60 → stays 85
     muddy_clay = SOILS.row(10)  # natural 92.5, LL 102.5
-    w = moisture_from_dtw_pct(dtw, muddy_clay["natural_moisture_pct"], muddy_clay["liquid_limit_pct"])
+    w = moisture(muddy_clay)
     np.testing.assert_allclose(w[:5], [102.5, 100.0, 97.5, 92.5, 92.5])
     assert np.isnan(w[5])
-    assert np.all(moisture_from_dtw_pct(dtw[:5], silt["natural_moisture_pct"], silt["liquid_limit_pct"]) == 35)
-    assert np.all(moisture_from_dtw_pct(dtw[:5], clay["natural_moisture_pct"], clay["liquid_limit_pct"]) == 85)
-    sand = SOILS.row(3)  # no liquid limit: natural moisture
-    assert np.all(moisture_from_dtw_pct(dtw[:5], sand["natural_moisture_pct"], sand["liquid_limit_pct"]) == 15)
+    assert np.all(moisture(silt, dtw[:5]) == 35)
+    assert np.all(moisture(clay, dtw[:5]) == 85)
+    # no liquid limit: the saturated water content, sand γ_d = 16.65/1.15 = 14.478 kN/m³,
+    # w_sat = 9.81/14.478 − 1/2.65 = 30.021 %; peat (G_s 1.5) is saturated at its natural 800 % already
+    np.testing.assert_allclose(moisture(SOILS.row(3), dtw[:5]), [30.020908, 26.265681, 22.510454, 15, 15], rtol=1e-7)
+    assert np.all(moisture(SOILS.row(14), dtw[:5]) == 800)
     # dry_dtw_m is overridable
-    assert moisture_from_dtw_pct(1.0, 92.5, 102.5, dry_dtw_m=2.0) == pytest.approx(97.5)
+    assert moisture_from_dtw_pct(1.0, 92.5, 102.5, 14.7, False, dry_dtw_m=2.0) == pytest.approx(97.5)
     np.testing.assert_allclose(wetness_fraction([0, 1, 2], 2.0), [1, 0.5, 0])
     with pytest.raises(ModelInputError):
         wetness_fraction(1.0, 0.0)

@@ -80,9 +80,12 @@ def test_bearing_capacity_and_moisture(soils):
     r = run(soils, soil_code=LEAN_CLAY, moisture_pct=w)
     assert np.all(np.diff(r.safe_load_front_kn[0, :5]) < 0)  # wetter → weaker
     assert r.safe_load_front_kn[0, 5] == pytest.approx(40.012481, rel=1e-6)  # NaN → natural moisture
-    # frictional soils ignore moisture (§3.2.4)
-    r = run(soils, soil_code=SAND, moisture_pct=np.array([[0.0, 50.0]]))
-    assert r.safe_load_front_kn[0, 0] == r.safe_load_front_kn[0, 1]
+    # frictional soils: moisture does not change φ (§3.2.4), but a water content at saturation (sand:
+    # w_sat 30.0 %, so 50 % counts as saturated) makes γ buoyant: 49.374361·(16.65 − 9.81)/16.65 = 20.2835 kN;
+    # dry (0 %) keeps γ (docs/model.md "Moisture, E and the water table")
+    r = run(soils, soil_code=SAND, moisture_pct=np.array([[0.0, 15.0, 50.0]]))
+    assert r.safe_load_front_kn[0, 0] == r.safe_load_front_kn[0, 1] == pytest.approx(49.374361, rel=1e-6)
+    assert r.safe_load_front_kn[0, 2] == pytest.approx(20.283521, rel=1e-6)
     # unfrozen peat (c = 10): 0.2259715·1.3·10·5.448267 = 16.005 kN < 30.117 → no-go
     r = run(soils, soil_code=np.array([[PEAT]]))
     assert r.safe_load_front_kn[0, 0] == pytest.approx(16.004992, rel=1e-6)
