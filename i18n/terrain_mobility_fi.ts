@@ -164,55 +164,55 @@
         <translation>{0} kattaa {1:.1f} % korkeusmallin soluista, joilla on korkeus; muut {2} solua ovat vailla arvoa (syy 1).</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_inputs.py" line="50"/>
+        <location filename="../algorithms/costsurface_inputs.py" line="65"/>
         <source>Reprojecting the geographic DEM to UTM (bilinear)…</source>
         <translation>Projisoidaan maantieteellinen korkeusmalli UTM-tasoon (bilineaarinen)…</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_inputs.py" line="57"/>
+        <location filename="../algorithms/costsurface_inputs.py" line="72"/>
         <location filename="../algorithms/route_common.py" line="166"/>
         <location filename="../algorithms/route_common.py" line="182"/>
         <source>DEM: {0}</source>
         <translation>Korkeusmalli: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_inputs.py" line="58"/>
+        <location filename="../algorithms/costsurface_inputs.py" line="73"/>
         <location filename="../algorithms/frostdepth.py" line="302"/>
         <source>Grid: {0} × {1} cells of {2:g} × {3:g} m.</source>
         <translation>Hila: {0} × {1} solua, solukoko {2:g} × {3:g} m.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_inputs.py" line="114"/>
+        <location filename="../algorithms/costsurface_inputs.py" line="131"/>
         <source>{0}: {1} must be between {2} and {3} {4}; the raster has values from {5:g} to {6:g} (set those cells to nodata or fix them).</source>
         <translation>{0}: arvon {1} on oltava välillä {2} … {3} {4}; rasterin arvot ovat välillä {5:g} … {6:g} (aseta virheelliset solut nodata-arvoon tai korjaa ne).</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_inputs.py" line="131"/>
+        <location filename="../algorithms/costsurface_inputs.py" line="148"/>
         <source>DISADVANTAGE without a coefficient: every polygon is forbidden.</source>
         <translation>DISADVANTAGE ilman haittakerrointa: jokainen polygoni on kielletty alue.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_inputs.py" line="136"/>
+        <location filename="../algorithms/costsurface_inputs.py" line="153"/>
         <source>DISADVANTAGE_FIELD: {0}</source>
         <translation>DISADVANTAGE_FIELD: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_inputs.py" line="178"/>
+        <location filename="../algorithms/costsurface_inputs.py" line="195"/>
         <source>DISADVANTAGE_FIELD: the coefficient of disadvantage must be a number 0 … ∞ (empty = forbidden): {0}</source>
         <translation>DISADVANTAGE_FIELD: haittakertoimen on oltava luku 0 … ∞ (tyhjä = kielletty): {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_inputs.py" line="189"/>
+        <location filename="../algorithms/costsurface_inputs.py" line="206"/>
         <source>{0}: CLEARANCE has no field '{1}'.</source>
         <translation>{0}: CLEARANCE-tasolla ei ole kenttää '{1}'.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_inputs.py" line="214"/>
+        <location filename="../algorithms/costsurface_inputs.py" line="231"/>
         <source>CLEARANCE: non-numeric width/height: {0}</source>
         <translation>CLEARANCE: ei-numeerinen leveys/korkeus: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_inputs.py" line="216"/>
+        <location filename="../algorithms/costsurface_inputs.py" line="233"/>
         <source>CLEARANCE: the machine ({0:g} m wide, {1:g} m high) fits every passage.</source>
         <translation>CLEARANCE: kone ({0:g} m leveä, {1:g} m korkea) mahtuu jokaisesta läpikulusta.</translation>
     </message>
@@ -288,95 +288,100 @@
     </message>
     <message>
         <location filename="../algorithms/costsurface_params.py" line="139"/>
+        <source>&lt;p&gt;&lt;b&gt;Moisture beyond eq 3.21&lt;/b&gt; (docs/model.md): wetter than the soil's natural moisture, Young's modulus falls towards the lower bound of the soil table's range (more sinkage, eq 3.19) and the unit weight of the frictional bearing term becomes buoyant towards the wet end (liquid limit, or saturation: the water-table correction); drier than natural, E rises towards the upper bound. At the natural moisture every value is the soil table's.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Kosteus yhtälön 3.21 lisäksi&lt;/b&gt; (docs/model.md): maalajin luontaista kosteutta märempänä kimmomoduuli pienenee kohti maalajitaulukon vaihteluvälin alarajaa (enemmän uppoamaa, yhtälö 3.19) ja kitkamaan kantavuustermin tilavuuspaino muuttuu kohti märkää ääripäätä (juoksuraja tai kyllästys) vedenalaiseksi eli nosteen vähentämäksi (pohjavesikorjaus); luontaista kuivempana E kasvaa kohti ylärajaa. Luontaisessa kosteudessa kaikki arvot ovat maalajitaulukon.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/costsurface_params.py" line="145"/>
         <source>&lt;p&gt;&lt;b&gt;Metsäkeskus stand data&lt;/b&gt;: with &lt;i&gt;Soil codes are&lt;/i&gt; (SOIL_CODE_LIST) = metsakeskus the soil codes are the soil types (field &lt;code&gt;soiltype&lt;/code&gt;) of the Finnish Forest Centre's open forest data, mapped onto the soil table as listed in resources/metsakeskus_soiltypes.csv (docs/model.md); a stand layer is the soil input as it is, with SOIL_FIELD = soiltype.&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Metsäkeskuksen kuviotiedot&lt;/b&gt;: kun &lt;i&gt;Maalajikoodit ovat&lt;/i&gt; (SOIL_CODE_LIST) = metsakeskus, maalajikoodit ovat Suomen metsäkeskuksen avoimen metsätiedon maaperäkoodeja (kenttä &lt;code&gt;soiltype&lt;/code&gt;), jotka vastaavat maalajitaulukon rivejä tiedoston resources/metsakeskus_soiltypes.csv mukaan (docs/model.md); kuviotaso kelpaa maalajisyötteeksi sellaisenaan, SOIL_FIELD = soiltype.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_params.py" line="144"/>
+        <location filename="../algorithms/costsurface_params.py" line="150"/>
         <source>&lt;p&gt;&lt;b&gt;Large grids&lt;/b&gt;: DASK_SCHEDULER runs the blocks on a Dask cluster (&lt;code&gt;local:N&lt;/code&gt;: N worker processes on this machine; &lt;code&gt;tcp://HOST:PORT&lt;/code&gt;: an existing scheduler whose workers see the input and output folders); empty uses every core of this machine. An output path ending in &lt;code&gt;.vrt&lt;/code&gt; is written as compressed GeoTIFF tiles in the folder &lt;i&gt;name&lt;/i&gt;_tiles beside it, by the workers in parallel, with the VRT over them. The cells are the same either way.&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Suuret hilat&lt;/b&gt;: DASK_SCHEDULER laskee lohkot Dask-klusterissa (&lt;code&gt;local:N&lt;/code&gt;: N työprosessia tällä koneella; &lt;code&gt;tcp://PALVELIN:PORTTI&lt;/code&gt;: olemassa oleva ajoitin, jonka työprosessit näkevät syöte- ja tuloskansiot); tyhjä käyttää tämän koneen kaikkia ytimiä. Tulos, jonka polku päättyy &lt;code&gt;.vrt&lt;/code&gt;, kirjoitetaan pakattuina GeoTIFF-ruutuina sen viereiseen kansioon &lt;i&gt;nimi&lt;/i&gt;_tiles, työprosessien rinnakkain kirjoittamina, ja VRT niiden päälle. Solut ovat samat kummin tahansa.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_params.py" line="160"/>
+        <location filename="../algorithms/costsurface_params.py" line="166"/>
         <location filename="../algorithms/route_common.py" line="69"/>
-        <location filename="../algorithms/wetness.py" line="128"/>
+        <location filename="../algorithms/wetness.py" line="130"/>
         <source>DEM (metres, projected CRS): defines the grid</source>
         <translation>Korkeusmalli (metrit, tasokoordinaatisto): määrää hilan</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_params.py" line="161"/>
+        <location filename="../algorithms/costsurface_params.py" line="167"/>
         <source>Reproject a geographic DEM to UTM</source>
         <translation>Projisoi maantieteellinen korkeusmalli UTM-tasoon</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_params.py" line="168"/>
+        <location filename="../algorithms/costsurface_params.py" line="174"/>
         <source>{0} raster [{1}] (overrides the value)</source>
         <translation>{0}, rasteri [{1}] (korvaa arvon)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_params.py" line="170"/>
+        <location filename="../algorithms/costsurface_params.py" line="176"/>
         <source>Snow density (eq 3.5 low: 35·h, eq 3.6 high: 60·h)</source>
         <translation>Lumen tiheys (kaava 3.5 pieni: 35·h, kaava 3.6 suuri: 60·h)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_params.py" line="174"/>
+        <location filename="../algorithms/costsurface_params.py" line="180"/>
         <location filename="../algorithms/sensitivity.py" line="143"/>
         <source>Tyre chains fitted</source>
         <translation>Rengasketjut asennettu</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_params.py" line="175"/>
+        <location filename="../algorithms/costsurface_params.py" line="181"/>
         <source>Water polygons (lakes, rivers): ice rules</source>
         <translation>Vesialueiden polygonit (järvet, joet): jään kantavuus</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_params.py" line="181"/>
+        <location filename="../algorithms/costsurface_params.py" line="187"/>
         <source>Disadvantage / forbidden polygons</source>
         <translation>Haitta- / kieltoalueiden polygonit</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_params.py" line="184"/>
+        <location filename="../algorithms/costsurface_params.py" line="190"/>
         <source>Coefficient of disadvantage (field or expression; may use @HOUR)</source>
         <translation>Haittakerroin (kenttä tai lauseke; voi käyttää muuttujaa @HOUR)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_params.py" line="186"/>
+        <location filename="../algorithms/costsurface_params.py" line="192"/>
         <source>Hour of the day (for the disadvantage expression)</source>
         <translation>Vuorokauden tunti (haittakerroinlausekkeelle)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_params.py" line="189"/>
+        <location filename="../algorithms/costsurface_params.py" line="195"/>
         <source>Clearance polygons (gates, underpasses)</source>
         <translation>Läpikulkurajoitusten polygonit (portit, alikulut)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_params.py" line="191"/>
+        <location filename="../algorithms/costsurface_params.py" line="197"/>
         <source>Maximum passable width field [m]</source>
         <translation>Suurimman sallitun leveyden kenttä [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_params.py" line="194"/>
+        <location filename="../algorithms/costsurface_params.py" line="200"/>
         <source>Maximum passable height field [m]</source>
         <translation>Suurimman sallitun korkeuden kenttä [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_params.py" line="198"/>
+        <location filename="../algorithms/costsurface_params.py" line="204"/>
         <source>Rows per processing block (empty: automatic)</source>
         <translation>Rivejä käsittelylohkossa (tyhjä: automaattinen)</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_params.py" line="209"/>
+        <location filename="../algorithms/costsurface_params.py" line="215"/>
         <source>{0}: {1} must be between {2} and {3} {4}, got {5}.</source>
         <translation>{0}: arvon {1} on oltava välillä {2} … {3} {4}, annettu {5}.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_params.py" line="215"/>
+        <location filename="../algorithms/costsurface_params.py" line="221"/>
         <location filename="../algorithms/route_common.py" line="185"/>
         <source>DEM: every cell is nodata; give a DEM with heights.</source>
         <translation>DEM: jokainen solu on vailla arvoa; anna korkeusmalli, jossa on korkeuksia.</translation>
     </message>
     <message>
-        <location filename="../algorithms/costsurface_params.py" line="219"/>
+        <location filename="../algorithms/costsurface_params.py" line="225"/>
         <source>CLEARANCE: choose CLEARANCE_WIDTH_FIELD and/or CLEARANCE_HEIGHT_FIELD.</source>
         <translation>CLEARANCE: valitse CLEARANCE_WIDTH_FIELD ja/tai CLEARANCE_HEIGHT_FIELD.</translation>
     </message>
@@ -651,7 +656,7 @@
     </message>
     <message>
         <location filename="../algorithms/frostdepth.py" line="124"/>
-        <location filename="../model/conditions.py" line="75"/>
+        <location filename="../model/conditions.py" line="76"/>
         <source>Frost depth</source>
         <translation>Roudan syvyys</translation>
     </message>
@@ -860,7 +865,7 @@
         <location filename="../algorithms/icebearing.py" line="49"/>
         <location filename="../algorithms/icebearing.py" line="49"/>
         <location filename="../algorithms/icebearing.py" line="49"/>
-        <location filename="../model/conditions.py" line="82"/>
+        <location filename="../model/conditions.py" line="83"/>
         <source>Blue ice thickness [cm]</source>
         <translation>Teräsjään paksuus [cm]</translation>
     </message>
@@ -868,7 +873,7 @@
         <location filename="../algorithms/icebearing.py" line="50"/>
         <location filename="../algorithms/icebearing.py" line="50"/>
         <location filename="../algorithms/icebearing.py" line="50"/>
-        <location filename="../model/conditions.py" line="85"/>
+        <location filename="../model/conditions.py" line="86"/>
         <source>Snow ice thickness [cm]</source>
         <translation>Kohvajään paksuus [cm]</translation>
     </message>
@@ -876,7 +881,7 @@
         <location filename="../algorithms/icebearing.py" line="51"/>
         <location filename="../algorithms/icebearing.py" line="51"/>
         <location filename="../algorithms/icebearing.py" line="51"/>
-        <location filename="../model/conditions.py" line="87"/>
+        <location filename="../model/conditions.py" line="88"/>
         <source>Days with mean temperature above 0 °C</source>
         <translation>Päiviä, joiden keskilämpötila on yli 0 °C</translation>
     </message>
@@ -884,7 +889,7 @@
         <location filename="../algorithms/icebearing.py" line="52"/>
         <location filename="../algorithms/icebearing.py" line="52"/>
         <location filename="../algorithms/icebearing.py" line="52"/>
-        <location filename="../model/conditions.py" line="89"/>
+        <location filename="../model/conditions.py" line="90"/>
         <source>Air temperature [°C]</source>
         <translation>Ilman lämpötila [°C]</translation>
     </message>
@@ -1457,109 +1462,109 @@
         <translation>Hila: {0} × {1} solua, solukoko {2:g} × {3:g} m; W = {4:.1f} kN, P_net = {5:.1f} kW, F_min = {6:.2f} kN.</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="201"/>
+        <location filename="../algorithms/optimalroute.py" line="203"/>
         <source>Start and end points on the grid</source>
         <translation>Alku- ja loppupisteet hilaan</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="205"/>
-        <location filename="../algorithms/optimalroute.py" line="397"/>
-        <location filename="../algorithms/optimalroute.py" line="408"/>
+        <location filename="../algorithms/optimalroute.py" line="207"/>
+        <location filename="../algorithms/optimalroute.py" line="402"/>
+        <location filename="../algorithms/optimalroute.py" line="413"/>
         <source>end {0} is {1}</source>
         <translation>loppupiste {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="207"/>
+        <location filename="../algorithms/optimalroute.py" line="209"/>
         <source>Searching the cheapest routes</source>
         <translation>Edullisimpien reittien haku</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="226"/>
+        <location filename="../algorithms/optimalroute.py" line="228"/>
         <source>Searching the alternative routes</source>
         <translation>Vaihtoehtoisten reittien haku</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="228"/>
+        <location filename="../algorithms/optimalroute.py" line="230"/>
         <source>Writing the routes</source>
         <translation>Reittien kirjoitus</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="232"/>
+        <location filename="../algorithms/optimalroute.py" line="234"/>
         <source>Writing the route segments</source>
         <translation>Reittiosuuksien kirjoitus</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="240"/>
+        <location filename="../algorithms/optimalroute.py" line="242"/>
         <source>Searching the corridor</source>
         <translation>Käytävän haku</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="243"/>
+        <location filename="../algorithms/optimalroute.py" line="245"/>
         <source>Writing the accumulated cost and backlink rasters</source>
         <translation>Kertyneen kustannuksen ja suuntarasterin kirjoitus</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="279"/>
+        <location filename="../algorithms/optimalroute.py" line="281"/>
         <source>{0}: the point layer could not be read.</source>
         <translation>{0}: pistetasoa ei voitu lukea.</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="281"/>
+        <location filename="../algorithms/optimalroute.py" line="283"/>
         <source>start</source>
         <translation>lähtöpiste</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="281"/>
+        <location filename="../algorithms/optimalroute.py" line="283"/>
         <source>end</source>
         <translation>loppupiste</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="286"/>
+        <location filename="../algorithms/optimalroute.py" line="288"/>
         <source>{0} {1} has no geometry</source>
         <translation>{0} {1}: ei geometriaa</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="290"/>
+        <location filename="../algorithms/optimalroute.py" line="292"/>
         <source>{0} {1} cannot be reprojected to the DEM CRS: {2}</source>
         <translation>{0} {1}: ei voi projisoida korkeusmallin koordinaattijärjestelmään: {2}</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="295"/>
+        <location filename="../algorithms/optimalroute.py" line="297"/>
         <source>{0} {1} is a multipoint: its first point is used.</source>
         <translation>{0} {1} on monipiste: käytetään sen ensimmäistä pistettä.</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="300"/>
+        <location filename="../algorithms/optimalroute.py" line="302"/>
         <source>{0} {1} is outside the DEM</source>
         <translation>{0} {1} on korkeusmallin ulkopuolella</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="302"/>
+        <location filename="../algorithms/optimalroute.py" line="304"/>
         <source>{0}: the layer has no features.</source>
         <translation>{0}: tasolla ei ole kohteita.</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="340"/>
+        <location filename="../algorithms/optimalroute.py" line="342"/>
         <source>{0} of {1} routes found.</source>
         <translation>{0}/{1} reittiä löytyi.</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="399"/>
+        <location filename="../algorithms/optimalroute.py" line="404"/>
         <source>no usable end point: {0}</source>
         <translation>ei käyttökelpoista loppupistettä: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="403"/>
+        <location filename="../algorithms/optimalroute.py" line="408"/>
         <source>no route possible from start {0} to any end</source>
         <translation>reitti lähtöpisteestä {0} mihinkään loppupisteeseen ei ole mahdollinen</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="404"/>
+        <location filename="../algorithms/optimalroute.py" line="409"/>
         <source>no route possible from start {0} to end {1}</source>
         <translation>reitti lähtöpisteestä {0} loppupisteeseen {1} ei ole mahdollinen</translation>
     </message>
     <message>
-        <location filename="../algorithms/optimalroute.py" line="407"/>
+        <location filename="../algorithms/optimalroute.py" line="412"/>
         <source>start {0} is {1}</source>
         <translation>lähtöpiste {0}: {1}</translation>
     </message>
@@ -2641,152 +2646,152 @@
         <translation>{0}: yhdelläkään polygonilla ei ole käyttökelpoista arvoa.</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="64"/>
+        <location filename="../algorithms/wetness.py" line="65"/>
         <source>Depth to water [m]</source>
         <translation>Syvyys veteen [m]</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="65"/>
+        <location filename="../algorithms/wetness.py" line="66"/>
         <source>Depth to water (m)</source>
         <translation>Syvyys veteen (m)</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="67"/>
+        <location filename="../algorithms/wetness.py" line="68"/>
         <source>Contributing area [ha]</source>
         <translation>Valuma-ala [ha]</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="68"/>
+        <location filename="../algorithms/wetness.py" line="69"/>
         <source>Contributing area (ha)</source>
         <translation>Valuma-ala (ha)</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="70"/>
+        <location filename="../algorithms/wetness.py" line="71"/>
         <source>Streams (1 = stream cell)</source>
         <translation>Uomat (1 = uomasolu)</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="71"/>
+        <location filename="../algorithms/wetness.py" line="72"/>
         <source>Streams</source>
         <translation>Uomat</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="72"/>
+        <location filename="../algorithms/wetness.py" line="73"/>
         <source>Soil water content [%] (with soil)</source>
         <translation>Maan vesipitoisuus [%] (maalajin kanssa)</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="73"/>
+        <location filename="../algorithms/wetness.py" line="74"/>
         <source>Soil water content (%)</source>
         <translation>Maan vesipitoisuus (%)</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="95"/>
+        <location filename="../algorithms/wetness.py" line="96"/>
         <source>wetness,depth to water,DTW,flow accumulation,streams,moisture,priority-flood,D8,Metsäkeskus</source>
         <translation>märkyys,syvyys veteen,DTW,valuma-ala,uomat,kosteus,priority-flood,D8,Metsäkeskus</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="98"/>
+        <location filename="../algorithms/wetness.py" line="99"/>
         <source>Wetness from the DEM (depth to water)</source>
         <translation>Märkyys korkeusmallista (syvyys veteen)</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="101"/>
-        <source>&lt;p&gt;Maps where the ground is wet from the DEM alone, with the cartographic &lt;b&gt;depth to water&lt;/b&gt; (DTW, m) of Murphy et al. (2007, 2009): the height above the nearest stream or water cell along the easiest way there, DTW = Σ slope × step length. Depressions are filled by Priority-Flood + ε (Barnes et al. 2014), flow goes to the steepest of the 8 neighbours (D8), and a cell is a &lt;b&gt;stream&lt;/b&gt; where its contributing area reaches the flow-initiation area. A step between neighbouring cells costs the mean slope (rise/run) of the two cells times the step's horizontal length in metres, as GRASS r.cost does with the slope as friction.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Flow-initiation area&lt;/b&gt; [ha] (STREAM_AREA_HA, default 4 ha): smaller values give more streams and a wetter map. Published best values are about 1–2 ha on till and 8–16 ha on sorted sediments (Ågren et al. 2014). &lt;b&gt;Water polygons&lt;/b&gt; (lakes, rivers) have DTW 0. The DEM must be in a projected CRS (metres); cells on the DEM's edge and next to nodata drain out of the grid.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Outputs&lt;/b&gt;: DTW [m]; contributing area [ha] (the cell itself included); streams (1 = stream cell, 0 = other); with soil, the &lt;b&gt;soil water content&lt;/b&gt; [%] for the cost surface's MOISTURE_RASTER: the soil's natural moisture where DTW ≥ the dry-ground DTW (default 1 m), rising linearly to its liquid limit at DTW 0 (soils without a liquid limit keep the natural moisture).&lt;/p&gt;</source>
-        <translation>&lt;p&gt;Kartoittaa maan märkyyden pelkästä korkeusmallista Murphyn ym. (2007, 2009) kartografisella &lt;b&gt;syvyydellä veteen&lt;/b&gt; (DTW, m): korkeus lähimmän uoma- tai vesisolun yläpuolella helpointa reittiä sinne, DTW = Σ kaltevuus × askeleen pituus. Painanteet täytetään Priority-Flood + ε -menetelmällä (Barnes ym. 2014), vesi virtaa jyrkimpään kahdeksasta naapurista (D8), ja solu on &lt;b&gt;uoma&lt;/b&gt;, kun sen valuma-ala saavuttaa uoman alkamisalan. Naapurisolujen välinen askel maksaa solujen keskimääräisen kaltevuuden (nousu/matka) kertaa askeleen vaakapituus metreinä, kuten GRASSin r.cost kaltevuus kitkana.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Uoman alkamisala&lt;/b&gt; [ha] (STREAM_AREA_HA, oletus 4 ha): pienempi arvo antaa enemmän uomia ja märemmän kartan. Julkaistut parhaat arvot ovat noin 1–2 ha moreenilla ja 8–16 ha lajittuneilla maalajeilla (Ågren ym. 2014). &lt;b&gt;Vesialueiden polygoneilla&lt;/b&gt; (järvet, joet) DTW on 0. Korkeusmallin on oltava tasokoordinaatistossa (metrit); korkeusmallin reunan ja nodata-solujen viereiset solut purkavat vetensä hilan ulkopuolelle.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Tulokset&lt;/b&gt;: DTW [m]; valuma-ala [ha] (solu itse mukaan lukien); uomat (1 = uomasolu, 0 = muu); maalajin kanssa &lt;b&gt;maan vesipitoisuus&lt;/b&gt; [%] kustannuspinnan MOISTURE_RASTER-syötteeksi: maalajin luontainen kosteus, kun DTW ≥ kuivan maan DTW (oletus 1 m), nousten lineaarisesti juoksurajaan, kun DTW on 0 (maalajit, joilla ei ole juoksurajaa, pitävät luontaisen kosteutensa).&lt;/p&gt;</translation>
+        <location filename="../algorithms/wetness.py" line="102"/>
+        <source>&lt;p&gt;Maps where the ground is wet from the DEM alone, with the cartographic &lt;b&gt;depth to water&lt;/b&gt; (DTW, m) of Murphy et al. (2007, 2009): the height above the nearest stream or water cell along the easiest way there, DTW = Σ slope × step length. Depressions are filled by Priority-Flood + ε (Barnes et al. 2014), flow goes to the steepest of the 8 neighbours (D8), and a cell is a &lt;b&gt;stream&lt;/b&gt; where its contributing area reaches the flow-initiation area. A step between neighbouring cells costs the mean slope (rise/run) of the two cells times the step's horizontal length in metres, as GRASS r.cost does with the slope as friction.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Flow-initiation area&lt;/b&gt; [ha] (STREAM_AREA_HA, default 4 ha): smaller values give more streams and a wetter map. Published best values are about 1–2 ha on till and 8–16 ha on sorted sediments (Ågren et al. 2014). &lt;b&gt;Water polygons&lt;/b&gt; (lakes, rivers) have DTW 0. The DEM must be in a projected CRS (metres); cells on the DEM's edge and next to nodata drain out of the grid.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Outputs&lt;/b&gt;: DTW [m]; contributing area [ha] (the cell itself included); streams (1 = stream cell, 0 = other); with soil, the &lt;b&gt;soil water content&lt;/b&gt; [%] for the cost surface's MOISTURE_RASTER: the soil's natural moisture where DTW ≥ the dry-ground DTW (default 1 m), rising linearly to its wet end at DTW 0: the liquid limit, or, for soils without one, the saturated water content of the soil table's unit weight and natural moisture (never drier than natural).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Kartoittaa maan märkyyden pelkästä korkeusmallista Murphyn ym. (2007, 2009) kartografisella &lt;b&gt;syvyydellä veteen&lt;/b&gt; (DTW, m): korkeus lähimmän uoma- tai vesisolun yläpuolella helpointa reittiä sinne, DTW = Σ kaltevuus × askeleen pituus. Painanteet täytetään Priority-Flood + ε -menetelmällä (Barnes ym. 2014), vesi virtaa jyrkimpään kahdeksasta naapurista (D8), ja solu on &lt;b&gt;uoma&lt;/b&gt;, kun sen valuma-ala saavuttaa uoman alkamisalan. Naapurisolujen välinen askel maksaa solujen keskimääräisen kaltevuuden (nousu/matka) kertaa askeleen vaakapituus metreinä, kuten GRASSin r.cost kaltevuus kitkana.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Uoman alkamisala&lt;/b&gt; [ha] (STREAM_AREA_HA, oletus 4 ha): pienempi arvo antaa enemmän uomia ja märemmän kartan. Julkaistut parhaat arvot ovat noin 1–2 ha moreenilla ja 8–16 ha lajittuneilla maalajeilla (Ågren ym. 2014). &lt;b&gt;Vesialueiden polygoneilla&lt;/b&gt; (järvet, joet) DTW on 0. Korkeusmallin on oltava tasokoordinaatistossa (metrit); korkeusmallin reunan ja nodata-solujen viereiset solut purkavat vetensä hilan ulkopuolelle.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Tulokset&lt;/b&gt;: DTW [m]; valuma-ala [ha] (solu itse mukaan lukien); uomat (1 = uomasolu, 0 = muu); maalajin kanssa &lt;b&gt;maan vesipitoisuus&lt;/b&gt; [%] kustannuspinnan MOISTURE_RASTER-syötteeksi: maalajin luontainen kosteus, kun DTW ≥ kuivan maan DTW (oletus 1 m), nousten lineaarisesti märkään ääripäähänsä, kun DTW on 0: juoksurajaan tai, jos maalajilla ei ole juoksurajaa, kyllästysvesipitoisuuteen, joka lasketaan maalajitaulukon tilavuuspainosta ja luontaisesta kosteudesta (ei koskaan luontaista kuivemmaksi).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="117"/>
+        <location filename="../algorithms/wetness.py" line="119"/>
         <source>&lt;p&gt;&lt;b&gt;Soil&lt;/b&gt; as in the cost surface: a code raster, or polygons with a code field, codes of the soil table or (SOIL_CODE_LIST = metsakeskus) the soil types of the Finnish Forest Centre's stand data (field &lt;code&gt;soiltype&lt;/code&gt;). When the soil polygons have a &lt;code&gt;drainagestate&lt;/code&gt; field (Metsäkeskus ojitustilanne), the drainage state moves the DTW used for the moisture: an undrained mire is at the water table, a drained peatland about 0.4 m drier (resources/metsakeskus_drainage.csv, replaceable as DRAINAGE_TABLE). The DTW output itself is the DEM's.&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Maalaji&lt;/b&gt; kuten kustannuspinnassa: koodirasteri tai polygonit koodikenttineen, maalajitaulukon koodeja tai (SOIL_CODE_LIST = metsakeskus) Suomen metsäkeskuksen kuviotietojen maaperäkoodeja (kenttä &lt;code&gt;soiltype&lt;/code&gt;). Jos maalajipolygoneilla on kenttä &lt;code&gt;drainagestate&lt;/code&gt; (Metsäkeskuksen ojitustilanne), ojitustilanne siirtää kosteuden laskennassa käytettyä DTW:tä: ojittamaton suo on pohjaveden pinnan tasalla, turvekangas noin 0,4 m kuivempi (resources/metsakeskus_drainage.csv, korvattavissa DRAINAGE_TABLE-syötteellä). DTW-tulos itse on korkeusmallin.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="129"/>
+        <location filename="../algorithms/wetness.py" line="131"/>
         <source>Flow-initiation area [ha] (1–2 on till, 8–16 on sorted sediments)</source>
         <translation>Uoman alkamisala [ha] (1–2 moreenilla, 8–16 lajittuneilla maalajeilla)</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="133"/>
+        <location filename="../algorithms/wetness.py" line="135"/>
         <source>Water polygons (lakes, rivers): DTW 0</source>
         <translation>Vesialueiden polygonit (järvet, joet): DTW 0</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="136"/>
+        <location filename="../algorithms/wetness.py" line="138"/>
         <source>Depth to water of dry ground [m] (natural moisture from here on)</source>
         <translation>Kuivan maan syvyys veteen [m] (tästä alkaen luontainen kosteus)</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="140"/>
+        <location filename="../algorithms/wetness.py" line="142"/>
         <source>Drainage state table (CSV; default: shipped Metsäkeskus table)</source>
         <translation>Ojitustilannetaulukko (CSV; oletus: mukana tuleva Metsäkeskuksen taulukko)</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="156"/>
+        <location filename="../algorithms/wetness.py" line="158"/>
         <source>DRAINAGE_TABLE: {0}</source>
         <translation>DRAINAGE_TABLE: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="182"/>
+        <location filename="../algorithms/wetness.py" line="184"/>
         <source>STREAM_AREA_HA = {0:g} ha is outside the usual {1:g} … {2:g} ha (published values 1–16 ha): check the unit (hectares).</source>
         <translation>STREAM_AREA_HA = {0:g} ha on tavallisen välin {1:g} … {2:g} ha ulkopuolella (julkaistut arvot 1–16 ha): tarkista yksikkö (hehtaarit).</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="184"/>
+        <location filename="../algorithms/wetness.py" line="186"/>
         <source>Reading the DEM and the water polygons</source>
         <translation>Korkeusmallin ja vesialueiden lukeminen</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="186"/>
+        <location filename="../algorithms/wetness.py" line="188"/>
         <source>Slope, depressions, D8 flow, streams and depth to water</source>
         <translation>Kaltevuus, painanteet, D8-virtaus, uomat ja syvyys veteen</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="194"/>
+        <location filename="../algorithms/wetness.py" line="196"/>
         <source>Soil water content from the depth to water</source>
         <translation>Maan vesipitoisuus syvyydestä veteen</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="202"/>
+        <location filename="../algorithms/wetness.py" line="204"/>
         <source>OUTPUT_MOISTURE needs soil (SOIL or SOIL_VECTOR): not written.</source>
         <translation>OUTPUT_MOISTURE tarvitsee maalajin (SOIL tai SOIL_VECTOR): ei kirjoitettu.</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="204"/>
+        <location filename="../algorithms/wetness.py" line="206"/>
         <source>Writing the rasters</source>
         <translation>Rasterien kirjoittaminen</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="219"/>
+        <location filename="../algorithms/wetness.py" line="221"/>
         <source>Grid: {0} × {1} cells of {2:g} × {3:g} m; streams from {4:g} ha = {5:.0f} cells.</source>
         <translation>Hila: {0} × {1} solua, solukoko {2:g} × {3:g} m; uomat alkaen {4:g} ha = {5:.0f} solua.</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="238"/>
+        <location filename="../algorithms/wetness.py" line="240"/>
         <source>{0} stream cells ({1:.2f} % of the cells with data); {2:.2f} % of the cells lie in filled depressions.</source>
         <translation>{0} uomasolua ({1:.2f} % soluista, joilla on arvo); {2:.2f} % soluista on täytetyissä painanteissa.</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="242"/>
+        <location filename="../algorithms/wetness.py" line="244"/>
         <source>No cell reaches STREAM_AREA_HA = {0:g} ha: the DTW is measured from nothing (all nodata). Lower STREAM_AREA_HA or give WATER.</source>
         <translation>Yksikään solu ei saavuta arvoa STREAM_AREA_HA = {0:g} ha: DTW:tä ei voi mitata mistään (kaikki nodata). Pienennä STREAM_AREA_HA tai anna WATER.</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="261"/>
+        <location filename="../algorithms/wetness.py" line="263"/>
         <source>{0}: drainage state code(s) {1} in the field '{2}' are not in {3}.</source>
         <translation>{0}: kentän '{2}' ojitustilannekoodeja {1} ei ole taulukossa {3}.</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="294"/>
+        <location filename="../algorithms/wetness.py" line="296"/>
         <source>SOIL_VECTOR has a '{0}' field: the drainage state moves the DTW of the moisture.</source>
         <translation>SOIL_VECTOR-tasolla on kenttä '{0}': ojitustilanne siirtää kosteuden DTW:tä.</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="297"/>
+        <location filename="../algorithms/wetness.py" line="299"/>
         <source>SOIL_VECTOR: non-numeric drainage states: {0}</source>
         <translation>SOIL_VECTOR: ojitustilanteita, jotka eivät ole lukuja: {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/wetness.py" line="298"/>
+        <location filename="../algorithms/wetness.py" line="300"/>
         <source>SOIL_VECTOR: no polygon with a drainage state.</source>
         <translation>SOIL_VECTOR: yhdelläkään polygonilla ei ole ojitustilannetta.</translation>
     </message>
@@ -2796,17 +2801,17 @@
         <translation>Maan vesipitoisuus</translation>
     </message>
     <message>
-        <location filename="../model/conditions.py" line="73"/>
+        <location filename="../model/conditions.py" line="74"/>
         <source>Snow depth</source>
         <translation>Lumensyvyys</translation>
     </message>
     <message>
-        <location filename="../model/conditions.py" line="77"/>
+        <location filename="../model/conditions.py" line="78"/>
         <source>Obstacles (summed height per metre travelled)</source>
         <translation>Esteet (yhteenlaskettu korkeus ajettua metriä kohti)</translation>
     </message>
     <message>
-        <location filename="../model/conditions.py" line="79"/>
+        <location filename="../model/conditions.py" line="80"/>
         <source>Highest obstacle</source>
         <translation>Korkein este</translation>
     </message>
@@ -2859,6 +2864,10 @@
         <location filename="../model/reasons.py" line="30"/>
         <source>machine too wide or high for passage</source>
         <translation>kone liian leveä tai korkea läpikulkuun</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Maps where the ground is wet from the DEM alone, with the cartographic &lt;b&gt;depth to water&lt;/b&gt; (DTW, m) of Murphy et al. (2007, 2009): the height above the nearest stream or water cell along the easiest way there, DTW = Σ slope × step length. Depressions are filled by Priority-Flood + ε (Barnes et al. 2014), flow goes to the steepest of the 8 neighbours (D8), and a cell is a &lt;b&gt;stream&lt;/b&gt; where its contributing area reaches the flow-initiation area. A step between neighbouring cells costs the mean slope (rise/run) of the two cells times the step's horizontal length in metres, as GRASS r.cost does with the slope as friction.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Flow-initiation area&lt;/b&gt; [ha] (STREAM_AREA_HA, default 4 ha): smaller values give more streams and a wetter map. Published best values are about 1–2 ha on till and 8–16 ha on sorted sediments (Ågren et al. 2014). &lt;b&gt;Water polygons&lt;/b&gt; (lakes, rivers) have DTW 0. The DEM must be in a projected CRS (metres); cells on the DEM's edge and next to nodata drain out of the grid.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Outputs&lt;/b&gt;: DTW [m]; contributing area [ha] (the cell itself included); streams (1 = stream cell, 0 = other); with soil, the &lt;b&gt;soil water content&lt;/b&gt; [%] for the cost surface's MOISTURE_RASTER: the soil's natural moisture where DTW ≥ the dry-ground DTW (default 1 m), rising linearly to its liquid limit at DTW 0 (soils without a liquid limit keep the natural moisture).&lt;/p&gt;</source>
+        <translation type="obsolete">&lt;p&gt;Kartoittaa maan märkyyden pelkästä korkeusmallista Murphyn ym. (2007, 2009) kartografisella &lt;b&gt;syvyydellä veteen&lt;/b&gt; (DTW, m): korkeus lähimmän uoma- tai vesisolun yläpuolella helpointa reittiä sinne, DTW = Σ kaltevuus × askeleen pituus. Painanteet täytetään Priority-Flood + ε -menetelmällä (Barnes ym. 2014), vesi virtaa jyrkimpään kahdeksasta naapurista (D8), ja solu on &lt;b&gt;uoma&lt;/b&gt;, kun sen valuma-ala saavuttaa uoman alkamisalan. Naapurisolujen välinen askel maksaa solujen keskimääräisen kaltevuuden (nousu/matka) kertaa askeleen vaakapituus metreinä, kuten GRASSin r.cost kaltevuus kitkana.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Uoman alkamisala&lt;/b&gt; [ha] (STREAM_AREA_HA, oletus 4 ha): pienempi arvo antaa enemmän uomia ja märemmän kartan. Julkaistut parhaat arvot ovat noin 1–2 ha moreenilla ja 8–16 ha lajittuneilla maalajeilla (Ågren ym. 2014). &lt;b&gt;Vesialueiden polygoneilla&lt;/b&gt; (järvet, joet) DTW on 0. Korkeusmallin on oltava tasokoordinaatistossa (metrit); korkeusmallin reunan ja nodata-solujen viereiset solut purkavat vetensä hilan ulkopuolelle.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Tulokset&lt;/b&gt;: DTW [m]; valuma-ala [ha] (solu itse mukaan lukien); uomat (1 = uomasolu, 0 = muu); maalajin kanssa &lt;b&gt;maan vesipitoisuus&lt;/b&gt; [%] kustannuspinnan MOISTURE_RASTER-syötteeksi: maalajin luontainen kosteus, kun DTW ≥ kuivan maan DTW (oletus 1 m), nousten lineaarisesti juoksurajaan, kun DTW on 0 (maalajit, joilla ei ole juoksurajaa, pitävät luontaisen kosteutensa).&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;Segments&lt;/b&gt; (OUTPUT_SEGMENTS, optional): each route cut into stretches of one dominant force (the largest of |F_G|, rolling, obstacle and snow; without COMPONENTS: slope against F_b, called terrain) and one slope band (cut at −15°, −5°, 5°, 15°); stretches shorter than 50 m join the one before. Fields: route_id (the route's feature), from_m, to_m, length_m (horizontal), slope_deg (mean, signed), lateral_deg (largest), f_slope_kn, f_rolling_kn, f_obstacle_kn, f_snow_kn (means weighted by surface length; F_b split by the COMPONENTS raster of the cost surface, empty without it), f_total_kn = energy / surface length, energy_kj, time_s, speed_m_s, nearest_limit (lateral or power, eq 2.11) and limit_margin (1 − value / limit, 0 = at the limit), dominant, floor_share (share of the length where the floor F_min binds: there f_total exceeds the sum of the forces, elsewhere it equals it) and f_terrain_kn (F_b). The segments' energies and times add up to the route's.&lt;/p&gt;</source>
