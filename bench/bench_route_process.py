@@ -78,6 +78,7 @@ def timed(cmd, env=None, profile=None):
 
 
 PROFILE_ENV = "TM_PROFILE"
+KEEP_MARKER = "<!-- written by hand below: bench_route_process.py keeps it -->"
 REST_PHASE = "results, clean-up and exit (the rest of the process)"
 
 
@@ -263,7 +264,9 @@ def main():
             lines += ["", f"Phases of ours, {job} (model/timing.py with {PROFILE_ENV}; CPU = all threads; "
                       "median of the runs):", ""] + rows
     text = "\n".join(lines) + "\n"
-    Path(args.out).write_text(text)
+    out = Path(args.out)
+    kept = out.read_text().split(KEEP_MARKER, 1)[1] if out.exists() and KEEP_MARKER in out.read_text() else ""
+    out.write_text(text + ("\n" + KEEP_MARKER + kept if kept else ""))
     print(text)
 
 

@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import math
 import warnings
-from typing import NamedTuple, Sequence, Tuple
+from typing import NamedTuple, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -283,10 +283,13 @@ def evaluate_moves(surface: RouteSurface, rows, cols, dirs) -> dict:
     }
 
 
-def _shifted(a: np.ndarray, r0: int, r1: int, dr: int, dc: int, fill) -> np.ndarray:
-    """``out[i, j] = a[r0 + i + dr, j + dc]`` for rows r0:r1 and every column, ``fill`` off the grid."""
+def _shifted(a: np.ndarray, r0: int, r1: int, dr: int, dc: int, fill, out=None) -> np.ndarray:
+    """``out[i, j] = a[r0 + i + dr, j + dc]`` for rows r0:r1 and every column, ``fill`` off the grid
+    (into ``out`` when given)."""
     nr, nc = a.shape
-    out = np.full((r1 - r0, nc), fill, dtype=a.dtype)
+    if out is None:
+        out = np.empty((r1 - r0, nc), dtype=a.dtype)
+    out.fill(fill)
     s0, s1 = max(r0 + dr, 0), min(r1 + dr, nr)
     c0, c1 = max(dc, 0), min(nc + dc, nc)
     if s1 > s0 and c1 > c0:
@@ -332,10 +335,22 @@ def move_cost_rows(surface: RouteSurface, direction: int, r0: int, r1: int) -> n
     return np.where(go, base * k, np.inf)
 
 
-def move_cost_grid(surface: RouteSurface, direction: int, block_rows: int = 256) -> np.ndarray:
-    """Cost of the move from every cell in one direction (2-D float64, inf = no-go / off grid)."""
+GRID_BLOCK_CELLS = 1 << 17
+"""Cells per row block of :func:`move_cost_grid`: its temporaries stay about 1 MB, below glibc's
+mmap threshold, so they are reused instead of mapped and faulted in again for every block (with
+256 rows of 4788 cells the page faults took as much CPU as the arithmetic)."""
+
+
+def move_cost_grid(surface: RouteSurface, direction: int, block_rows: Optional[int] = None,
+                   out: Optional[np.ndarray] = None) -> np.ndarray:
+    """Cost of the move from every cell in one direction (2-D float64, inf = no-go / off grid),
+    by blocks of ``block_rows`` rows (default: about :data:`GRID_BLOCK_CELLS` cells), into ``out``
+    when given."""
     nr, nc = surface.shape
-    out = np.empty((nr, nc), dtype=float)
+    if block_rows is None:
+        block_rows = max(1, GRID_BLOCK_CELLS // max(1, nc))
+    if out is None:
+        out = np.empty((nr, nc), dtype=float)
     for r0 in range(0, nr, block_rows):
         r1 = min(nr, r0 + block_rows)
         out[r0:r1] = move_cost_rows(surface, direction, r0, r1)

@@ -329,20 +329,20 @@ def _csr_graph(s: RouteSurface, reverse: bool, progress: Progress):
     data = np.empty((n, k), dtype=float)
     indices = np.empty((n, k), dtype=itype)
     node = np.arange(n, dtype=itype).reshape(nr, nc)
+    grid, shifted, other = np.empty((nr, nc)), np.empty((nr, nc)), np.empty((nr, nc), dtype=itype)  # reused
     for d in range(k):
         dr, dc = int(offs[d, 0]), int(offs[d, 1])
-        grid = move_cost_grid(s, d)
+        move_cost_grid(s, d, out=grid)
         if reverse:  # slot d of b: a = b − off[d], weight cost(a → b) = grid[a]
-            data[:, d] = _shifted(grid, 0, nr, -dr, -dc, np.inf).ravel()
-            other = _shifted(node, 0, nr, -dr, -dc, -1)
+            data[:, d] = _shifted(grid, 0, nr, -dr, -dc, np.inf, out=shifted).ravel()
+            _shifted(node, 0, nr, -dr, -dc, -1, out=other)
         else:
             data[:, d] = grid.ravel()
-            other = _shifted(node, 0, nr, dr, dc, -1)
-        del grid
+            _shifted(node, 0, nr, dr, dc, -1, out=other)
         np.copyto(other, node, where=other < 0)  # off the grid: the node itself (weight inf)
         indices[:, d] = other.ravel()
-        del other
         progress((d + 1) / k)
+    del grid, shifted, other
     indptr = np.arange(0, n * k + 1, k, dtype=itype)
     graph = csr_matrix((data.reshape(-1), indices.reshape(-1), indptr), shape=(n, n), copy=False)
     return graph
