@@ -133,6 +133,8 @@ def compute_block(job: BlockJob, inputs: Mapping[str, str], win: rio.Window, til
 
 _DATASETS: dict = {}
 """Thread id → (key → dataset): the input datasets each thread keeps open (:func:`read_block_cached`)."""
+_BUFFERS: dict = {}
+"""Thread id → (input name → array): the read buffers of each thread, reused from block to block."""
 _DATASETS_LOCK = threading.Lock()
 _CACHED_DATASETS = 16
 """Input datasets kept open per thread (least recently used closed first)."""
@@ -169,6 +171,7 @@ def drop_cached_datasets() -> None:
     with _DATASETS_LOCK:
         caches = list(_DATASETS.values())
         _DATASETS.clear()
+        _BUFFERS.clear()
     for cache in caches:
         cache.clear()
 
@@ -176,15 +179,39 @@ def drop_cached_datasets() -> None:
 def read_block_cached(inputs: Mapping[str, str], win: rio.Window):
     """:func:`.raster_io.read_block` through the datasets this thread keeps open: a VRT mosaic of many
     tiles is opened once per thread, not once per block.  The GDAL block cache of each dataset is
-    flushed after the read, so memory stays that of one block."""
+    flushed after the read, so memory stays that of one block.  The arrays are this thread's read
+    buffers, reused by its next block (as in :func:`.raster_io.process_blocks`: a block function must
+    not keep them)."""
+    from osgeo import gdal_array
+
     arrays, masks = {}, {}
+    buffers = _buffers()
     for name, path in inputs.items():
         ds = _cached_dataset(str(path))
         try:
-            arrays[name], masks[name] = rio.read_window(ds, win.read_off, win.read_rows)
+            band = ds.GetRasterBand(1)
+            dtype = np.dtype(gdal_array.GDALTypeCodeToNumericTypeCode(band.DataType))
+            buf = buffers.get(name)
+            if buf is None or buf.dtype != dtype or buf.shape[1] != ds.RasterXSize or buf.shape[0] < win.read_rows:
+                buf = buffers[name] = np.empty((win.read_rows, ds.RasterXSize), dtype)
+            arr = buf[:win.read_rows]
+            if band.ReadAsArray(0, win.read_off, ds.RasterXSize, win.read_rows, buf_obj=arr) is None:
+                raise rio.RasterIOError(f"cannot read rows {win.read_off}..{win.read_off + win.read_rows} of {path}")
+            arrays[name] = arr
+            masks[name] = rio._band_mask(band, arr, 0, win.read_off, ds.RasterXSize, win.read_rows)
         finally:
             ds.FlushCache()
     return arrays, masks
+
+
+def _buffers() -> dict:
+    """This thread's read buffers (input name → array), reused from block to block."""
+    ident = threading.get_ident()
+    buffers = _BUFFERS.get(ident)
+    if buffers is None:
+        with _DATASETS_LOCK:
+            buffers = _BUFFERS.setdefault(ident, {})
+    return buffers
 
 
 _SET_UP = []
