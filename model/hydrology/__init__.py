@@ -29,7 +29,19 @@ import numpy as np
 
 from ..errors import ModelInputError
 from ..parameters import DEFAULTS, ModelParameters
-from . import _kernels as K
+
+
+class _LazyKernels:
+    """The compiled kernels (:mod:`._kernels`), imported on first use: importing numba costs ≈ 0.2 s,
+    paid by the first wetness run instead of by loading the plugin."""
+
+    def __getattr__(self, name):
+        from . import _kernels
+
+        return getattr(_kernels, name)
+
+
+K = _LazyKernels()
 
 __all__ = ["HydrologyCanceled", "WetnessResult", "slope_rise_run", "fill_depressions", "d8_receivers",
            "contributing_area_ha", "depth_to_water_m", "wetness", "step_lengths_m"]

@@ -48,6 +48,10 @@ with warnings.catch_warnings():
 
 AVAILABLE = numba is not None
 LOG = logging.getLogger(__name__)
+if AVAILABLE:  # move_cost_scalar calls it: callable from compiled code (moves.py does not import numba)
+    from numba.extending import register_jitable
+
+    register_jitable(moves.terrain_speed_m_s)
 
 __all__ = ["AVAILABLE", "TILE", "cache_dir", "dijkstra_init", "dijkstra_run", "dinitz_init", "dinitz_run",
            "precompute_moves_rowmajor", "trace_grid", "jit_is_compiled"]

@@ -25,7 +25,6 @@ tests/unit/test_route_moves.py holds the two forms equal on random moves (hypoth
 from __future__ import annotations
 
 import math
-import warnings
 from typing import NamedTuple, Optional, Sequence, Tuple
 
 import numpy as np
@@ -40,17 +39,6 @@ __all__ = ["MoveCoefficients", "LOAD_STATES", "terrain_speed_m_s", "move_cost_sc
            "path_moves",
            "route_statistics"]
 
-
-def _jitable(func):
-    """``func`` unchanged, and callable from numba-compiled code when numba is installed (the
-    kernels compile :func:`move_cost_scalar`, which calls it); plain Python without numba."""
-    with warnings.catch_warnings():
-        warnings.filterwarnings("ignore", message="path is deprecated", category=DeprecationWarning)
-        try:  # pragma: no cover - depends on the environment
-            from numba.extending import register_jitable
-        except Exception:  # noqa: BLE001 - any import failure means "no numba"
-            return func
-    return register_jitable(func)
 
 # Index of each value in MoveCoefficients.packed() — the one definition of that order.
 I_WEIGHT_KN = 0          # W, eq 2.3
@@ -75,7 +63,6 @@ I_INV_WEIGHT_KN = 18     # 1 / W (1/kN)
 N_PACKED = 19
 
 
-@_jitable
 def terrain_speed_m_s(grade, resistance_coeff, base_speed_m_s, uphill_per_grade, downhill_per_grade,
                       per_resistance_coeff, free_resistance_coeff):
     """Driving speed the terrain allows, before the power and top-speed caps (m/s).
@@ -86,7 +73,8 @@ def terrain_speed_m_s(grade, resistance_coeff, base_speed_m_s, uphill_per_grade,
     speed falling with uphill and downhill grade and with terrain difficulty, separately for
     loaded and empty driving — follows the forwarder time studies cited in docs/model.md
     ("Driving speed"); the values are in :class:`model.parameters.ModelParameters`.  Written
-    once for scalars (numba kernels) and numpy arrays (max(0, x) = ½(x + |x|)).
+    once for scalars (numba kernels) and numpy arrays (max(0, x) = ½(x + |x|)); the kernels'
+    module registers it as jitable when it loads numba (this module does not import numba).
     """
     up = 0.5 * (grade + abs(grade))
     down = up - grade
