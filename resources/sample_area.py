@@ -6,9 +6,11 @@ x 380000–385000, y 6670000–6674000 (10 m cells, 400 × 500 by default):
 * ``dem.tif`` — float32 heights, m (about 80–160 m): smooth hills (sums of Gaussians, some
   flanks steeper than the 8.5° lateral limit of §3.1.1), an esker ridge, a flat bog, a lake
   basin with a level water surface, gentle smoothed noise;
-* ``soil.tif`` — uint8 soil codes of ``resources/soils.csv`` (nodata 0): sandy till (17) on
-  the hills, peat (14) in the bog, sand (3) on the esker, lean clay (8) in the lowlands, mud
-  (12) on the lake bottom;
+* ``soil.tif`` — uint8 soil codes of ``resources/soils.csv`` (nodata 0), as a Finnish till
+  terrain: sandy (coarse) till (17) on the hills and ridges, silty (fine-grained) till (15) in
+  the hollows and on the lower slopes (ground more than :data:`FINE_TILL_HOLLOW_M` below its
+  surroundings' mean height within ~200 m), peat (14) in the bog, sand (3) on the esker, lean
+  clay (8) in the lowlands, mud (12) on the lake bottom;
 * ``volume.tif`` — float32 growing stock, m³/ha (nodata −9999), for a volume-weighted stand
   centre;
 * ``sample_area.gpkg`` with layers ``stands`` (polygons: stand_id, volume_m3, main_species,
@@ -60,12 +62,19 @@ EPSG = 3067
 ORIGIN = (380000.0, 6674000.0)
 """Upper-left corner (x, y) of the area, m in EPSG:3067."""
 
-SOIL_CODES = {"sand": 3, "lean_clay": 8, "mud": 12, "peat": 14, "sandy_till": 17}
+SOIL_CODES = {"sand": 3, "lean_clay": 8, "mud": 12, "peat": 14, "silty_till": 15, "sandy_till": 17}
 """Codes of ``resources/soils.csv`` used by the sample area."""
+
+FINE_TILL_HOLLOW_M = 1.0
+"""Till lying more than this (m) below the Gaussian-weighted mean height of its surroundings (σ ≈ 200 m
+at the default size) is fine-grained (silty) till: in Finnish till terrain the fines washed from the
+slopes collect in the hollows and on the lower slopes, the coarse (sandy) till stays on the hills and
+ridges (Geological Survey of Finland's till descriptions; Metsäkeskus soil types 21 and 11)."""
 
 METSAKESKUS_STANDS = {
     # soils.csv code: (soiltype, drainagestate, fertilityclass) of a stand on that soil
     SOIL_CODES["sandy_till"]: (11, 1, 3),  # coarse till, undrained mineral soil, fresh heath (tuore kangas)
+    SOIL_CODES["silty_till"]: (21, 1, 2),  # fine till, undrained, herb-rich heath (lehtomainen kangas)
     SOIL_CODES["sand"]: (12, 1, 5),  # coarse sorted soil (the esker), undrained, dry heath (kuiva kangas)
     SOIL_CODES["lean_clay"]: (24, 3, 2),  # clay soil, drained mineral soil, herb-rich heath (lehtomainen kangas)
     SOIL_CODES["peat"]: (62, 6, 5),  # sphagnum peat, undrained mire, poor (the bog)
@@ -143,11 +152,13 @@ def _water_level_m(z: np.ndarray, lake: np.ndarray) -> float:
     return float(np.round(np.percentile(z[ring], 5) - 0.5, 2))
 
 
-def terrain_arrays(size: Tuple[int, int] = (400, 500), cell: float = 10.0, seed: int = 42) -> Dict[str, object]:
+def terrain_arrays(size: Tuple[int, int] = (400, 500), cell: float = 10.0, seed: int = 42,
+                   fine_till: bool = True) -> Dict[str, object]:
     """The sample rasters as arrays: ``dem`` (m), ``soil`` (codes), ``volume`` (m³/ha), masks and levels.
 
     Row 0 is the northern edge.  ``lake``/``bog``/``esker`` are boolean masks; ``water_level_m``
-    the lake surface height.
+    the lake surface height.  ``fine_till=False``: every till is sandy till (the area before the
+    fine-grained till of the hollows; the declared test cases keep it as their input).
     """
     rows, cols = (int(size[0]), int(size[1]))
     if rows < 20 or cols < 20:
@@ -193,6 +204,9 @@ def terrain_arrays(size: Tuple[int, int] = (400, 500), cell: float = 10.0, seed:
     low = np.percentile(z[~lake & ~bog], 30)
     soil = np.full((rows, cols), SOIL_CODES["sandy_till"], dtype=np.uint8)
     soil[z < low] = SOIL_CODES["lean_clay"]
+    if fine_till:  # the hollows and lower slopes of the till: fine-grained (silty) till
+        surroundings = ndimage.gaussian_filter(z.astype(float), sigma=max(1.0, 200.0 * sm / cell), mode="nearest")
+        soil[(soil == SOIL_CODES["sandy_till"]) & (z < surroundings - FINE_TILL_HOLLOW_M)] = SOIL_CODES["silty_till"]
     soil[esker] = SOIL_CODES["sand"]
     soil[r_bog <= 1.12] = SOIL_CODES["peat"]
     soil[lake] = SOIL_CODES["mud"]
@@ -353,21 +367,23 @@ def osgeo_exceptions():
                 m.DontUseExceptions()
 
 
-def generate(out_dir: str, size: Tuple[int, int] = (400, 500), cell: float = 10.0, seed: int = 42) -> Dict[str, str]:
+def generate(out_dir: str, size: Tuple[int, int] = (400, 500), cell: float = 10.0, seed: int = 42,
+             fine_till: bool = True) -> Dict[str, str]:
     """Write the sample area into ``out_dir``; return name → path.
 
     Keys: ``dem``, ``soil``, ``volume`` (GeoTIFFs), ``gpkg`` and the layer sources ``stands``,
     ``roads``, ``water`` (``path|layername=…``), ``temperatures`` (CSV), ``metadata`` (JSON with
-    the dates of the three demo seasons and the layer field names).
+    the dates of the three demo seasons and the layer field names).  ``fine_till``: as in
+    :func:`terrain_arrays`.
     """
     with osgeo_exceptions():
-        return _generate(out_dir, size, cell, seed)
+        return _generate(out_dir, size, cell, seed, fine_till)
 
 
-def _generate(out_dir: str, size: Tuple[int, int], cell: float, seed: int) -> Dict[str, str]:
+def _generate(out_dir: str, size: Tuple[int, int], cell: float, seed: int, fine_till: bool) -> Dict[str, str]:
     rows, cols = int(size[0]), int(size[1])
     os.makedirs(out_dir, exist_ok=True)
-    t = terrain_arrays((rows, cols), cell, seed)
+    t = terrain_arrays((rows, cols), cell, seed, fine_till)
     rng = t["rng"]
     su, sv = _scale(rows, cols, cell)
     sm = math.sqrt(su * sv)

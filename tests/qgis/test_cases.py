@@ -61,13 +61,16 @@ def _points(path, cells, gt, epsg=3067):
 
 @pytest.fixture(scope="module")
 def inputs(tmp_path_factory, provider):
-    """The sample area (60 × 80 cells), its cost surface for the jd1110d, start and end points."""
+    """The sample area (60 × 80 cells), its cost surface for the jd1110d, start and end points.
+
+    The area with all till sandy (``fine_till=False``): the declared figures were written on it, and a
+    change of the demo landscape is not a change of the algorithms they check."""
     import processing
 
     from terrain_mobility.resources import sample_area
 
     d = tmp_path_factory.mktemp("cases_inputs")
-    paths = dict(sample_area.generate(str(d / "area"), size=(60, 80)))
+    paths = dict(sample_area.generate(str(d / "area"), size=(60, 80), fine_till=False))
     out = {k: str(d / f"{k}.tif") for k in ("res", "fr", "reason", "dis")}
     processing.run("terrainmobility:costsurface", {
         "DEM": paths["dem"], "SOIL": paths["soil"], "WATER": paths["water"], "PRESET": "jd1110d",

@@ -191,13 +191,16 @@ def test_resistance_carries_the_machine(run_alg, terrain):
 
 @pytest.fixture(scope="module")
 def area(tmp_path_factory, provider):
-    """A small sample area, its cost surface for a Komatsu 875 at 420 kPa, and start/end points."""
+    """A small sample area, its cost surface for a Komatsu 875 at 420 kPa, and start/end points.
+
+    All till sandy (``fine_till=False``): on 40 × 50 cells the fine till of the hollows, which the large
+    forwarder's wheels overload even dry, would cut the start points off from the end."""
     import processing
 
     from terrain_mobility.resources import sample_area
 
     d = tmp_path_factory.mktemp("route_machine")
-    paths = dict(sample_area.generate(str(d / "area"), size=(40, 50)))
+    paths = dict(sample_area.generate(str(d / "area"), size=(40, 50), fine_till=False))
     out = processing.run("terrainmobility:costsurface", {
         "DEM": paths["dem"], "SOIL": paths["soil"], "WATER": paths["water"], "PRESET": "komatsu875",
         "INFLATION_PRESSURE_KPA": 420, "OUTPUT_RESISTANCE": str(d / "res.tif"), "OUTPUT_FRICTION": str(d / "fr.tif"),

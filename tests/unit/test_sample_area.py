@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 from osgeo import gdal, ogr, osr
+from scipy import ndimage
 
 from terrain_mobility.model.soil import load_soil_table
 from terrain_mobility.resources import sample_area as sa
@@ -85,6 +86,7 @@ def test_soil_codes_come_from_the_soil_table(default_area):
         for row in csv.DictReader(fh):
             names[int(row["code"])] = row["name"]
     assert names[sa.SOIL_CODES["sandy_till"]] == "sandy till"
+    assert names[sa.SOIL_CODES["silty_till"]] == "silty till"
     assert names[sa.SOIL_CODES["peat"]] == "peat"
     assert names[sa.SOIL_CODES["sand"]] == "sand"
     assert names[sa.SOIL_CODES["lean_clay"]] == "lean clay"
@@ -97,6 +99,22 @@ def test_soil_codes_come_from_the_soil_table(default_area):
     assert np.mean(soil[high] == sa.SOIL_CODES["sandy_till"]) > 0.9
     assert np.all(soil[t["bog"]] == sa.SOIL_CODES["peat"])
     assert np.all(soil[t["lake"]] == sa.SOIL_CODES["mud"])
+
+
+def test_fine_till_lies_in_the_hollows_coarse_till_on_the_ridges(default_area):
+    # a Finnish till terrain: silty (fine-grained) till in the hollows and on the lower slopes, sandy till above
+    soil, _, _, _ = _raster(default_area["soil"])
+    z = sa.terrain_arrays()["dem"].astype(float)
+    fine, coarse = soil == sa.SOIL_CODES["silty_till"], soil == sa.SOIL_CODES["sandy_till"]
+    assert 0.15 < fine.sum() / (fine.sum() + coarse.sum()) < 0.5
+    surroundings = ndimage.gaussian_filter(z, 20.0, mode="nearest")
+    assert np.all(z[fine] < surroundings[fine] - sa.FINE_TILL_HOLLOW_M)
+    assert np.median(z[fine]) < np.median(z[coarse]) and np.mean(z[coarse] - surroundings[coarse]) > 0.5
+    # without it (the declared test cases' input) every till is sandy, and nothing else moves
+    t0 = sa.terrain_arrays(fine_till=False)
+    assert not np.any(t0["soil"] == sa.SOIL_CODES["silty_till"])
+    np.testing.assert_array_equal(t0["soil"][~fine], soil[~fine])
+    assert np.all(t0["soil"][fine] == sa.SOIL_CODES["sandy_till"])
 
 
 def test_vector_layers(default_area):
@@ -160,5 +178,6 @@ def test_stands_carry_metsakeskus_codes_matching_the_soil(default_area):
         assert f["drainagestate"] in drainage.codes and 1 <= f["fertilityclass"] <= 8
         seen.add((f["soiltype"], f["drainagestate"]))
     assert (62, 6) in seen and (11, 1) in seen  # the bog's undrained mire and the till hills
+    assert (21, 1) in seen  # stands on the fine till of the hollows
     for soil_code, (soiltype, _, _) in sa.METSAKESKUS_STANDS.items():
         assert to_soil[soiltype] == soil_code
