@@ -154,9 +154,10 @@ EXAMPLE = """\
 
 The plugin embeds a deterministic 5 km × 4 km boreal sample area in EPSG:3067
 (`resources/sample_area.py`): a DEM with till hills (some flanks steeper than the 8.5°
-lateral limit), an esker, a bog, a lake, a soil raster (sandy till, peat, sand, lean clay,
-mud), forest stands with volumes, a DIGIROAD-like road network, the lake polygon with ice
-thicknesses and a winter of daily temperatures and snow depths.
+lateral limit), an esker, a bog, a lake, a soil raster (sandy till on the hills, silty till in the
+hollows and on the lower slopes, peat, sand, lean clay, mud), forest stands with volumes, a
+DIGIROAD-like road network, the lake polygon with ice thicknesses and a winter of daily
+temperatures and snow depths.
 
 One command runs the whole job, for summer, frozen winter and spring thaw:
 
