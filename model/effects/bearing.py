@@ -64,15 +64,14 @@ def tan_theta_cells(b: Block, cells: np.ndarray) -> np.ndarray:
 
 
 def soil_strength_rows(b: Block) -> dict:
-    """Per soil row: cohesion c (kPa, 0 if empty), and for frictional soils γ (kN/m³, at natural moisture: the
-    water content's γ is :mod:`.moisture`'s) and Nγ (eq 3.12), else 0."""
+    """Per soil row: cohesion c (kPa, 0 if empty), and for frictional soils Nγ (eq 3.12), else 0.  (The γ of
+    the Nγ term, at the water content, is :mod:`.moisture`'s.)"""
     def make():
         cols = b.soils.columns
         frictional = b.soils.kind == FRICTIONAL
         phi = np.nan_to_num(cols["friction_angle_deg"], nan=0.0)
         return {
             "cohesion_kpa": np.nan_to_num(cols["cohesion_kpa"], nan=0.0),
-            "unit_weight_kn_m3": np.where(frictional, np.nan_to_num(cols["unit_weight_kn_m3"], nan=0.0), 0.0),
             "n_gamma": np.where(frictional, n_gamma(phi, b.params), 0.0),
         }
     return b.memo("strength", make)
@@ -84,9 +83,8 @@ def evaluate(b: Block) -> EffectResult:
     m, s, st = _moisture(b), soil_strength_rows(b), moisture.state(b)
     wet = np.zeros(0, dtype=np.intp)
     if m["wet_cell"] is not None:
-        own = m["wet_cell"] & b.need_soil
+        own = m["wet_cell"] & b.need_soil  # a new array
         if st["unit_weight_cells"][0].size:  # and the frictional cells whose water content makes γ buoyant
-            own = own.copy()
             flat(own)[st["unit_weight_cells"][0]] = True
         wet = np.flatnonzero(own & ~b.frozen)
     if wet.size:
