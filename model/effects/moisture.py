@@ -84,46 +84,30 @@ def _raster_cells(b: Block, rows: dict) -> dict:
     """The soil cells whose raster water content changes E or γ from their row's value."""
     p = b.params
     empty = (np.zeros(0, np.intp), np.zeros(0))
+    e, e_min, e_max = rows["youngs_kpa"], rows["youngs_min_kpa"], rows["youngs_max_kpa"]
+    gamma, nat_rows, wet_rows = rows["unit_weight_kn_m3"], rows["natural_pct"], rows["wet_pct"]
     # rows whose E or γ can move at all: a range of E on the wet / dry side, a frictional soil with a wet end
-    wet_e = (rows["youngs_min_kpa"] < rows["youngs_kpa"]) & (p.youngs_wet_share > 0)
-    dry_e = (rows["youngs_max_kpa"] > rows["youngs_kpa"]) & (p.youngs_dry_share > 0)
-    wet_g = rows["frictional"] & (rows["wet_pct"] > rows["natural_pct"]) & (rows["unit_weight_kn_m3"] > 0) & (
-        p.water_table_share > 0)
-    movable = wet_e | dry_e | wet_g
+    movable = ((e_min < e) & (p.youngs_wet_share > 0)) | ((e_max > e) & (p.youngs_dry_share > 0)) | (
+        (gamma > 0) & (wet_rows > nat_rows) & (p.water_table_share > 0))
     if not movable.any():
         return {"youngs_cells": empty, "unit_weight_cells": empty}
     row = flat(b.row)
     w_all = flat(b.block("moisture_pct"))
-    # the natural moisture of the movable rows, NaN elsewhere: one gather finds the cells off natural moisture
-    nat_movable = np.where(movable, rows["natural_pct"], np.nan)
-    cells = np.flatnonzero((w_all != nat_movable.take(row)) & ~np.isnan(nat_movable.take(row)) & ~np.isnan(w_all)
-                           & flat(b.need_soil))
+    # one gather of the movable rows' natural moisture (NaN elsewhere) finds the cells off natural moisture
+    off = np.abs(w_all - np.where(movable, nat_rows, np.nan).take(row)) > 0  # NaN (either side) is not off
+    off &= flat(b.need_soil)
+    cells = np.flatnonzero(off)
     r = row.take(cells)
-    w, nat = w_all.take(cells), rows["natural_pct"].take(r)
-    s = saturation_fraction(w, nat, rows["wet_pct"].take(r))
+    w, nat = w_all.take(cells), nat_rows.take(r)
+    s = saturation_fraction(w, nat, wet_rows.take(r))
     d = dryness_fraction(w, nat)
-    out = {}
-    e_cells = np.flatnonzero((s > 0) & wet_e.take(r) | (d > 0) & dry_e.take(r))
-    if e_cells.size:
-        re = r.take(e_cells)
-        e_row = rows["youngs_kpa"].take(re)
-        e_cell = moist_youngs_modulus_kpa(e_row, rows["youngs_min_kpa"].take(re), rows["youngs_max_kpa"].take(re),
-                                          np.where(wet_e.take(re), s.take(e_cells), 0.0),
-                                          np.where(dry_e.take(re), d.take(e_cells), 0.0), p)
-        keep = e_cell != e_row
-        out["youngs_cells"] = (cells.take(e_cells)[keep], e_cell[keep])
-    else:
-        out["youngs_cells"] = empty
-    g_cells = np.flatnonzero((s > 0) & wet_g.take(r))
-    if g_cells.size:
-        rg = r.take(g_cells)
-        g_row = rows["unit_weight_kn_m3"].take(rg)
-        g_cell = buoyant_unit_weight_kn_m3(g_row, s.take(g_cells), p)
-        keep = g_cell != g_row
-        out["unit_weight_cells"] = (cells.take(g_cells)[keep], g_cell[keep])
-    else:
-        out["unit_weight_cells"] = empty
-    return out
+    # a row without a range keeps E (E_min = E_max = E), a non-frictional row has γ 0: both stay as they are
+    e_row = e.take(r)
+    e_cell = moist_youngs_modulus_kpa(e_row, e_min.take(r), e_max.take(r), s, d, p)
+    g_row = gamma.take(r)
+    g_cell = buoyant_unit_weight_kn_m3(g_row, s, p)
+    ke, kg = e_cell != e_row, g_cell != g_row
+    return {"youngs_cells": (cells[ke], e_cell[ke]), "unit_weight_cells": (cells[kg], g_cell[kg])}
 
 
 def unit_weight_of(b: Block, cells: np.ndarray) -> np.ndarray:
