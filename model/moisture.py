@@ -29,7 +29,8 @@ from .errors import ModelInputError
 from .parameters import DEFAULTS, ModelParameters
 
 __all__ = ["wetness_fraction", "saturated_moisture_pct", "wet_end_moisture_pct", "moisture_from_dtw_pct",
-           "saturation_fraction", "dryness_fraction", "moist_youngs_modulus_kpa", "buoyant_unit_weight_kn_m3"]
+           "saturation_fraction", "dryness_fraction", "youngs_log_ratios", "moist_youngs_modulus_kpa",
+           "buoyant_unit_weight_kn_m3"]
 
 
 def wetness_fraction(dtw_m, dry_dtw_m: float = DEFAULTS.dry_dtw_m) -> np.ndarray:
@@ -101,22 +102,33 @@ def dryness_fraction(moisture_pct, natural_moisture_pct) -> np.ndarray:
     return np.where((nat > 0) & (w < nat), np.minimum(d, 1.0), 0.0)
 
 
+def youngs_log_ratios(youngs_kpa, youngs_min_kpa, youngs_max_kpa):
+    """(ln(E_min/E), ln(E_max/E)) of :func:`moist_youngs_modulus_kpa`; a bound on the wrong side of E (E set
+    outside its range, as a sensitivity sweep does) counts as E (ratio 0).  Per soil row, for speed."""
+    e = np.asarray(youngs_kpa, float)
+    e_min = np.fmin(np.asarray(youngs_min_kpa, float), e)  # a value outside its range (a sweep) moves no further
+    e_max = np.fmax(np.asarray(youngs_max_kpa, float), e)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.log(e_min / e), np.log(e_max / e)
+
+
 def moist_youngs_modulus_kpa(youngs_kpa, youngs_min_kpa, youngs_max_kpa, saturation, dryness,
-                             params: ModelParameters = DEFAULTS) -> np.ndarray:
+                             params: ModelParameters = DEFAULTS, log_ratios=None) -> np.ndarray:
     """Young's modulus (kPa) of eq 3.19 at a water content: log-linear between the table's range.
 
     E = E_nat·(E_min/E_nat)^(k_wet·s)·(E_max/E_nat)^(k_dry·d), k = ``youngs_wet_share`` /
     ``youngs_dry_share``, s and d of :func:`saturation_fraction` / :func:`dryness_fraction` (at most
     one of them > 0).  E_nat where s = d = 0, or where the table gives no range (E_min = E_max = E); a
     bound on the wrong side of E (E set outside its range, as a sensitivity sweep does) counts as E.
+    ``log_ratios``: :func:`youngs_log_ratios` of the same E and bounds, when already at hand (then the
+    bounds are not read).
     """
     e = np.asarray(youngs_kpa, float)
     s = np.asarray(saturation, float) * params.youngs_wet_share
     d = np.asarray(dryness, float) * params.youngs_dry_share
-    e_min = np.fmin(np.asarray(youngs_min_kpa, float), e)  # a value outside its range (a sweep) moves no further
-    e_max = np.fmax(np.asarray(youngs_max_kpa, float), e)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        log_e = s * np.log(e_min / e) + d * np.log(e_max / e)
+    log_min, log_max = youngs_log_ratios(e, youngs_min_kpa, youngs_max_kpa) if log_ratios is None else log_ratios
+    with np.errstate(invalid="ignore"):
+        log_e = s * log_min + d * log_max
     return np.where((s > 0) | (d > 0), e * np.exp(log_e), e)
 
 

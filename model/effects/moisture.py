@@ -25,6 +25,7 @@ from ..moisture import (
     moist_youngs_modulus_kpa,
     saturation_fraction,
     wet_end_moisture_pct,
+    youngs_log_ratios,
 )
 from ..soil import FRICTIONAL, ORGANIC
 from .block import Block, flat
@@ -41,6 +42,7 @@ def soil_rows(b: Block) -> dict:
         frictional = soils.kind == FRICTIONAL
         e_min, e_max = soils.column_range("youngs_modulus_kpa")
         return {
+            "youngs_log_ratios": youngs_log_ratios(cols["youngs_modulus_kpa"], e_min, e_max),
             "natural_pct": nat,
             "wet_pct": wet_end_moisture_pct(nat, cols["liquid_limit_pct"], cols["unit_weight_kn_m3"],
                                             soils.kind == ORGANIC, p),
@@ -103,11 +105,12 @@ def _raster_cells(b: Block, rows: dict) -> dict:
     d = dryness_fraction(w, nat)
     # a row without a range keeps E (E_min = E_max = E), a non-frictional row has γ 0: both stay as they are
     e_row = e.take(r)
-    e_cell = moist_youngs_modulus_kpa(e_row, e_min.take(r), e_max.take(r), s, d, p)
+    log_min, log_max = rows["youngs_log_ratios"]
+    e_cell = moist_youngs_modulus_kpa(e_row, None, None, s, d, p, log_ratios=(log_min.take(r), log_max.take(r)))
     g_row = gamma.take(r)
     g_cell = buoyant_unit_weight_kn_m3(g_row, s, p)
-    ke, kg = e_cell != e_row, g_cell != g_row
-    return {"youngs_cells": (cells[ke], e_cell[ke]), "unit_weight_cells": (cells[kg], g_cell[kg])}
+    ke, kg = np.flatnonzero(e_cell != e_row), np.flatnonzero(g_cell != g_row)  # (indices + take: faster than masks)
+    return {"youngs_cells": (cells.take(ke), e_cell.take(ke)), "unit_weight_cells": (cells.take(kg), g_cell.take(kg))}
 
 
 def unit_weight_of(b: Block, cells: np.ndarray) -> np.ndarray:
