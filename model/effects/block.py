@@ -61,7 +61,7 @@ class Block:
                  params: ModelParameters):
         self.machine, self.raw, self.shape, self.soils, self.params = machine, raw, shape, soils, params
 
-    def memo(self, key: str, make: Callable[[], Any]) -> Any:
+    def memo(self, key, make: Callable[[], Any]) -> Any:
         """A value shared by several effects, computed once per block."""
         cache = self.__dict__.setdefault("_memo", {})
         if key not in cache:
@@ -70,14 +70,18 @@ class Block:
 
     # --- inputs --------------------------------------------------------------------------------
     def block(self, name: str, dtype=float) -> np.ndarray:
-        """An input as a C-contiguous block (no copy when it already is one)."""
-        a = self.raw[name].astype(dtype, copy=False)
-        return np.ascontiguousarray(np.broadcast_to(a, self.shape) if a.shape != self.shape else a)
+        """An input as a C-contiguous block (no copy when it already is one; converted once per block:
+        read only)."""
+        return self.memo(("block", name, np.dtype(dtype).str), lambda: np.ascontiguousarray(
+            np.broadcast_to(self.value(name, dtype), self.shape)))
 
     def value(self, name: str, dtype=float) -> np.ndarray:
-        """An input as given: 0-d for a constant, else an array broadcastable to the block."""
-        a = self.raw[name].astype(dtype, copy=False)
-        return a.reshape(()) if a.size == 1 else a
+        """An input as given: 0-d for a constant, else an array broadcastable to the block (converted once
+        per block: read only)."""
+        def make():
+            a = self.raw[name].astype(dtype, copy=False)
+            return a.reshape(()) if a.size == 1 else a
+        return self.memo(("value", name, np.dtype(dtype).str), make)
 
     # --- the machine ---------------------------------------------------------------------------
     @cached_property

@@ -15,6 +15,7 @@ from terrain_mobility.model.moisture import (
     saturated_moisture_pct,
     saturation_fraction,
     wet_end_moisture_pct,
+    youngs_log_ratios,
 )
 from terrain_mobility.model.parameters import DEFAULTS
 from terrain_mobility.model.soil import load_soil_table
@@ -70,6 +71,21 @@ def test_youngs_modulus_log_linear_in_the_range():
     assert moist_youngs_modulus_kpa(45000.0, 10000.0, 80000.0, 0.0, 1.0, half) == 45000.0
     # a value set outside its range (a sensitivity sweep) is not moved back into it
     assert moist_youngs_modulus_kpa(5000.0, 10000.0, 80000.0, 1.0, 0.0) == 5000.0
+
+
+def test_youngs_modulus_from_row_log_ratios_is_bit_identical():
+    """The effects compute ln(E_min/E), ln(E_max/E) once per soil row and pass them gathered: same bits."""
+    rng = np.random.default_rng(3)
+    n = 5000
+    e = rng.choice([5000.0, 30000.0, 45000.0, 120000.0, np.nan], n)
+    e_min, e_max = rng.choice([np.nan, 10000.0, 30000.0], n), rng.choice([np.nan, 30000.0, 80000.0], n)
+    s, d = rng.uniform(0, 1, n) * (rng.random(n) < 0.5), rng.uniform(0, 1, n) * (rng.random(n) < 0.5)
+    for params in (DEFAULTS, DEFAULTS.with_overrides(youngs_wet_share=0.5, youngs_dry_share=0.0)):
+        direct = moist_youngs_modulus_kpa(e, e_min, e_max, s, d, params)
+        ratios = youngs_log_ratios(e, e_min, e_max)
+        given_ratios = moist_youngs_modulus_kpa(e, None, None, s, d, params, log_ratios=ratios)
+        np.testing.assert_array_equal(given_ratios, direct)
+        assert np.isfinite(direct[np.isfinite(e)]).all()
 
 
 def test_buoyant_unit_weight_water_table_correction():
