@@ -57,9 +57,10 @@ def tan_theta_cells(b: Block, cells: np.ndarray) -> np.ndarray:
     out = m["tan_theta_rows"].take(rows)
     if m["raster"] is not None:
         sub = np.flatnonzero(flat(m["wet_cell"]).take(cells))
-        if sub.size:
+        if sub.size:  # cohesive cells with a value: theta_deg is eq 3.21's θ of the cell's own water content
             own = flat(m["raster"]).take(cells[sub])
-            out[sub] = np.tan(np.radians(theta_deg(b, rows.take(sub), own)))
+            theta = moisture_angle_deg(own, b.soils.columns["liquid_limit_pct"].take(rows.take(sub)), b.params)
+            out[sub] = np.tan(np.radians(theta, out=theta), out=theta)
     return out
 
 
