@@ -14,7 +14,8 @@ import numpy as np
 
 from .parameters import DEFAULTS, ModelParameters
 
-__all__ = ["snow_resistance_kn", "snow_depth_ratio", "chains_needed", "snow_passable"]
+__all__ = ["snow_resistance_kn", "snow_depth_ratio", "chains_needed", "snow_passable", "chains_needed_ratio",
+           "snow_passable_ratio"]
 
 
 def snow_resistance_kn(snow_depth_m, high_density=False, params: ModelParameters = DEFAULTS):
@@ -48,12 +49,20 @@ def snow_depth_ratio(snow_depth_m, wheel_diameter_m):
 
 def chains_needed(snow_depth_m, wheel_diameter_m, params: ModelParameters = DEFAULTS):
     """True where 30 % d < h ≤ 50 % d: the program proposes tyre chains (§3.2.1)."""
-    ratio = snow_depth_ratio(snow_depth_m, wheel_diameter_m)
-    return (ratio > params.snow_chains_fraction) & (ratio <= params.snow_limit_fraction)
+    return chains_needed_ratio(snow_depth_ratio(snow_depth_m, wheel_diameter_m), params)
+
+
+def chains_needed_ratio(depth_ratio, params: ModelParameters = DEFAULTS):
+    """:func:`chains_needed` of a depth ratio h/d (:func:`snow_depth_ratio`): 0.3 < h/d ≤ 0.5."""
+    return (depth_ratio > params.snow_chains_fraction) & (depth_ratio <= params.snow_limit_fraction)
 
 
 def snow_passable(snow_depth_m, wheel_diameter_m, chains=False, params: ModelParameters = DEFAULTS):
     """Go/no-go of the snow depth: h ≤ 30 % d without chains, h ≤ 50 % d with chains."""
-    ratio = snow_depth_ratio(snow_depth_m, wheel_diameter_m)
+    return snow_passable_ratio(snow_depth_ratio(snow_depth_m, wheel_diameter_m), chains, params)
+
+
+def snow_passable_ratio(depth_ratio, chains=False, params: ModelParameters = DEFAULTS):
+    """:func:`snow_passable` of a depth ratio h/d (:func:`snow_depth_ratio`): h/d ≤ 0.3, with chains ≤ 0.5."""
     limit = np.where(np.asarray(chains, bool), params.snow_limit_fraction, params.snow_chains_fraction)
-    return ratio <= limit
+    return depth_ratio <= limit
