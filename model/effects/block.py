@@ -72,8 +72,10 @@ class Block:
     def block(self, name: str, dtype=float) -> np.ndarray:
         """An input as a C-contiguous block (no copy when it already is one; converted once per block:
         read only)."""
-        return self.memo(("block", name, np.dtype(dtype).str), lambda: np.ascontiguousarray(
-            np.broadcast_to(self.value(name, dtype), self.shape)))
+        def make():
+            a = self.value(name, dtype)
+            return np.ascontiguousarray(np.broadcast_to(a, self.shape) if a.shape != self.shape else a)
+        return self.memo(("block", name, dtype), make)
 
     def value(self, name: str, dtype=float) -> np.ndarray:
         """An input as given: 0-d for a constant, else an array broadcastable to the block (converted once
@@ -81,7 +83,7 @@ class Block:
         def make():
             a = self.raw[name].astype(dtype, copy=False)
             return a.reshape(()) if a.size == 1 else a
-        return self.memo(("value", name, np.dtype(dtype).str), make)
+        return self.memo(("value", name, dtype), make)
 
     # --- the machine ---------------------------------------------------------------------------
     @cached_property
