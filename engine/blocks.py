@@ -241,12 +241,29 @@ def worker_setup() -> None:
     gdal.SetConfigOption("GDAL_NUM_THREADS", "1")
     for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(var, "1")
-    with contextlib.suppress(OSError, AttributeError):
-        import ctypes
+    set_malloc_thresholds()
 
-        libc = ctypes.CDLL("libc.so.6")
-        libc.mallopt(-3, WORKER_MMAP_THRESHOLD)  # M_MMAP_THRESHOLD
-        libc.mallopt(-1, WORKER_TRIM_THRESHOLD)  # M_TRIM_THRESHOLD
+
+_MALLOC_SET = []
+
+
+def set_malloc_thresholds() -> bool:
+    """Fix glibc's ``M_MMAP_THRESHOLD`` and ``M_TRIM_THRESHOLD`` at :data:`WORKER_MMAP_THRESHOLD` and
+    :data:`WORKER_TRIM_THRESHOLD`, once per process (a Dask worker, or the process that runs the blocks).
+
+    With glibc's dynamic thresholds, the pool threads' arenas still return the model's block temporaries
+    to the kernel and fault fresh zeroed pages in again: on the risk map (3.1 Mcells × 20 members) system
+    time was 5.0 s of 17 CPU s, 1.8 s with the thresholds fixed (docs/benchmarks/risk.md).  No effect
+    where the C library is not glibc.  Returns whether the thresholds are set."""
+    if not _MALLOC_SET:
+        ok = False
+        with contextlib.suppress(OSError, AttributeError):
+            import ctypes
+
+            libc = ctypes.CDLL("libc.so.6")
+            ok = bool(libc.mallopt(-3, WORKER_MMAP_THRESHOLD)) and bool(libc.mallopt(-1, WORKER_TRIM_THRESHOLD))
+        _MALLOC_SET.append(ok)
+    return _MALLOC_SET[0]
 
 
 _CHUNK_THREADS = [0]
@@ -305,6 +322,7 @@ def run_block_job(job: BlockJob, inputs: Mapping[str, str], outputs, grid: rio.G
     stats = job.new_stats()
     outputs = {name: s if isinstance(s, rio.OutputSpec) else rio.OutputSpec(*s) for name, s in outputs.items()}
     if spec.kind == "inprocess":
+        set_malloc_thresholds()
         n = threads or _cores()
         if n <= 1 and not any(_is_vrt(s.path) for s in outputs.values()):
             written = rio.process_blocks(inputs, outputs, job.make_function(stats), grid, block_rows=block_rows,

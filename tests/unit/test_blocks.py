@@ -277,3 +277,10 @@ def test_a_worker_runs_one_chunk_thread(inputs, cluster, tmp_path):
 def test_thread_pool_closes_its_inputs(inputs, tmp_path):
     run(inputs, tmp_path, threads=2)
     assert not blocks._DATASETS
+
+
+@pytest.mark.skipif(__import__("platform").libc_ver()[0] != "glibc", reason="glibc's mallopt")
+def test_thread_pool_fixes_the_malloc_thresholds(inputs, serial, tmp_path):
+    """The in-process pool runs with glibc's thresholds fixed (as a Dask worker does), same cells."""
+    same(run(inputs, tmp_path, threads=2), serial)
+    assert blocks._MALLOC_SET == [True] and blocks.set_malloc_thresholds()
