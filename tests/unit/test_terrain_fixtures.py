@@ -93,7 +93,8 @@ def test_moisture_relations_change_only_cells_off_natural_moisture(name, tmp_pat
         if fld.name == "components":
             continue
         a, b = np.asarray(getattr(got, fld.name)), f[f"out_{fld.name}"]
-        same = (a == b) | (np.isnan(a) & np.isnan(b)) if a.dtype.kind == "f" else a == b
+        # floats as in assert_matches_fixture: within 1e-9 relative (numpy builds round differently, issue 16)
+        same = (np.isclose(a, b, rtol=1e-9, atol=0) | (np.isnan(a) & np.isnan(b))) if a.dtype.kind == "f" else a == b
         differs |= ~np.broadcast_to(same, shape)
     assert not np.any(differs & ~off_natural)
     assert np.any(differs)  # the fixtures do have wet and dry cells: the relations act on them
