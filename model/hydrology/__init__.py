@@ -27,21 +27,12 @@ from typing import Callable, Optional
 
 import numpy as np
 
+from .._compiled import LazyModule
 from ..errors import ModelInputError
 from ..parameters import DEFAULTS, ModelParameters
 
-
-class _LazyKernels:
-    """The compiled kernels (:mod:`._kernels`), imported on first use: importing numba costs ≈ 0.2 s,
-    paid by the first wetness run instead of by loading the plugin."""
-
-    def __getattr__(self, name):
-        from . import _kernels
-
-        return getattr(_kernels, name)
-
-
-K = _LazyKernels()
+K = LazyModule("._kernels", __package__)
+"""The compiled kernels (:mod:`._kernels`), imported on first use (:class:`model._compiled.LazyModule`)."""
 
 __all__ = ["HydrologyCanceled", "WetnessResult", "slope_rise_run", "fill_depressions", "d8_receivers",
            "contributing_area_ha", "depth_to_water_m", "wetness", "step_lengths_m"]

@@ -12,19 +12,12 @@ way on every run.
 from __future__ import annotations
 
 import math
-import warnings
 
 import numpy as np
 
-with warnings.catch_warnings():
-    # llvmlite (numba ≤ 0.56) calls importlib.resources.path() at import, deprecated since Python 3.11
-    # (as in model/route/_numba_kernels.py): only that warning
-    warnings.filterwarnings("ignore", message="path is deprecated", category=DeprecationWarning,
-                            module=r"llvmlite\.")
-    try:  # pragma: no cover - depends on the environment
-        import numba
-    except Exception:  # noqa: BLE001 - any import failure means "no numba"
-        numba = None
+from .._compiled import import_numba
+
+numba = import_numba()
 
 AVAILABLE = numba is not None
 

@@ -28,23 +28,15 @@ import hashlib
 import logging
 import os
 import tempfile
-import warnings
 from pathlib import Path
 
 import numpy as np
 
+from .._compiled import import_numba
 from . import moves
 from .moves import move_cost_scalar
 
-with warnings.catch_warnings():
-    # llvmlite (numba ≤ 0.56) calls importlib.resources.path() at import, deprecated since
-    # Python 3.11: a DeprecationWarning printed by every qgis_process run.  Only that one.
-    warnings.filterwarnings("ignore", message="path is deprecated", category=DeprecationWarning,
-                            module=r"llvmlite\.")
-    try:  # pragma: no cover - depends on the environment
-        import numba
-    except Exception:  # noqa: BLE001 - any import failure means "no numba"
-        numba = None
+numba = import_numba()
 
 AVAILABLE = numba is not None
 LOG = logging.getLogger(__name__)

@@ -21,30 +21,11 @@ from typing import Callable, List, Optional, Sequence, Tuple
 import numpy as np
 
 from .. import timing
+from .._compiled import LazyModule
 from .moves import MoveCoefficients, _shifted, kernel_geometry, move_cost_grid
 from .surface import OFFSETS, RouteSurface, crossed_cells, direction_offsets, plain_pages_call
 
-
-class _LazyModule:
-    """A module imported on first attribute access (numba and its kernels cost ≈ 0.2 s to import:
-    paid by the first search, not by loading the plugin)."""
-
-    def __init__(self, name: str):
-        object.__setattr__(self, "_name", name)
-
-    def _module(self):
-        import importlib
-
-        return importlib.import_module(object.__getattribute__(self, "_name"), __package__)
-
-    def __getattr__(self, attr):
-        return getattr(self._module(), attr)
-
-    def __setattr__(self, attr, value):  # (tests patch kernels through it)
-        setattr(self._module(), attr, value)
-
-
-nk = _LazyModule("._numba_kernels")
+nk = LazyModule("._numba_kernels", __package__)
 
 __all__ = ["ENGINES", "Accumulation", "SearchCancelled", "ProgressCallback", "accumulate", "trace_path",
            "backlink_degrees", "numba_available"]

@@ -58,3 +58,23 @@ def test_two_import_names_one_cache_base_and_a_corrupted_cache(tmp_path):
     broken, err = route_in_subprocess("model", tmp_path)
     assert broken["cost"] == a["cost"]
     assert "compiled-kernel cache could not be used" in err
+
+
+LAZY = r"""
+import json, sys
+sys.path.insert(0, sys.argv[1])
+from model import hydrology, route
+from model.route import search
+before = "numba" in sys.modules
+kernels = (search.nk.AVAILABLE, hydrology.K.AVAILABLE)  # the first use imports the kernel modules
+print(json.dumps({"before": before, "after": "numba" in sys.modules, "available": kernels}))
+"""
+
+
+def test_numba_is_imported_by_the_first_kernel_use_not_by_the_model():
+    """Loading the model (as the plugin does) does not import numba; the route and hydrology kernels
+    import it when first used (model/_compiled.py)."""
+    proc = subprocess.run([sys.executable, "-c", LAZY, str(ROOT)], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    got = json.loads(proc.stdout.strip().splitlines()[-1])
+    assert got == {"before": False, "after": True, "available": [True, True]}
