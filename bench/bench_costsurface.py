@@ -111,7 +111,7 @@ def make_inputs(folder: str, factor: int) -> dict:
     return paths
 
 
-CHILD = r"""
+QGIS_CHILD_START = r"""
 import json, os, resource, sys, time
 sys.path.insert(0, os.path.join(sys.argv[1], "build", "pkg"))
 sys.path.insert(0, "/usr/share/qgis/python/plugins")
@@ -123,7 +123,11 @@ from terrain_mobility.plugin import TerrainMobilityPlugin
 plugin = TerrainMobilityPlugin(None); plugin.initProcessing()
 import processing
 params = json.loads(sys.argv[2])
-base_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+"""
+"""The start of a benchmark child process: headless QGIS, Processing and the plugin from build/pkg, and
+``params`` from the command line (run by :func:`run_child`)."""
+
+CHILD = QGIS_CHILD_START + r"""base_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 r0 = resource.getrusage(resource.RUSAGE_SELF)
 t0 = time.perf_counter()
 processing.run("terrainmobility:costsurface", params, context=QgsProcessingContext(),

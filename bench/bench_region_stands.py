@@ -37,6 +37,9 @@ import time
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bench_costsurface import QGIS_CHILD_START, run_child  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEM = os.environ.get("TM_BENCH_DEM", os.path.join(ROOT, "..", "shared", "data", "srtm_bigtujunga30m_utm11.tif"))
 OUT_MD = os.path.join(ROOT, "docs", "benchmarks", "region_stands.md")
@@ -135,19 +138,7 @@ def make_inputs(folder: str, factor: int, n_stands: int, road_spacing_m: float, 
     return {"dem": dem, "res": res, "roads": roads, "stands": stands, "cells": nx * ny, "cell_m": cell}
 
 
-CHILD = r"""
-import json, os, resource, sys, time
-sys.path.insert(0, os.path.join(sys.argv[1], "build", "pkg"))
-sys.path.insert(0, "/usr/share/qgis/python/plugins")
-from qgis.core import QgsApplication, QgsProcessingContext, QgsProcessingFeedback
-app = QgsApplication([], False); app.initQgis()
-from processing.core.Processing import Processing
-Processing.initialize()
-from terrain_mobility.plugin import TerrainMobilityPlugin
-plugin = TerrainMobilityPlugin(None); plugin.initProcessing()
-import processing
-params = json.loads(sys.argv[2])
-base_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+CHILD = QGIS_CHILD_START + r"""base_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 r0, c0 = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
 t0 = time.perf_counter()
 out = processing.run("terrainmobility:standstoroad", params, context=QgsProcessingContext(),
@@ -163,9 +154,6 @@ print("RESULT " + json.dumps({"seconds": dt, "cpu_s": cpu, "cpu_children_s": cpu
 
 
 def run_once(paths: dict, folder: str, name: str, extra: dict) -> dict:
-    sys.path.insert(0, os.path.join(ROOT, "bench"))
-    from bench_costsurface import run_child
-
     params = {"STANDS": paths["stands"], "STAND_ID_FIELD": "stand_id", "ROADS": paths["roads"],
               "DEM": paths["dem"], "RESISTANCE": paths["res"], "PRESET": "jd1110d", "NEIGHBOURS": "8",
               "COST": "energy", "OUTPUT_ROUTES": os.path.join(folder, f"routes_{name}.gpkg"),
