@@ -346,6 +346,8 @@ STANDSTOROAD = [
     ("negative halo", {"MAX_FORWARDING_M": -50}, REFUSE, ["MAX_FORWARDING_M"]),
     ("negative tile size", {"TILE_SIZE_M": -100}, REFUSE, ["TILE_SIZE_M"]),
     ("text tile size", {"TILE_SIZE_M": "big"}, REFUSE, ["TILE_SIZE_M"]),
+    ("NaN halo", {"MAX_FORWARDING_M": "nan", "TILE_SIZE_M": 100}, REFUSE, ["MAX_FORWARDING_M"]),
+    ("infinite tile size", {"TILE_SIZE_M": "inf"}, REFUSE, ["TILE_SIZE_M"]),
     ("misspelt scheduler", {"DASK_SCHEDULER": "locl:2"}, REFUSE, ["DASK_SCHEDULER: 'locl:2' is not a Dask scheduler"]),
     ("unreachable scheduler", {"DASK_SCHEDULER": "tcp://127.0.0.1:9"}, REFUSE,
      ["DASK_SCHEDULER: cannot reach the Dask scheduler at tcp://127.0.0.1:9"]),
