@@ -218,6 +218,19 @@ def _move_cells(s: RouteSurface, r, c, d):
     return a, b, open_
 
 
+def _move_pieces(s_: RouteSurface, coef: MoveCoefficients, h, za, zb, fb_a, fb_b, k_a, k_b):
+    """The pieces of a move from its two cells' heights, F_b and disadvantage (arrays of the moves):
+    (dz, surface length s, α (deg), F̄_b, F (floored), k) — what :func:`evaluate_moves` and
+    :func:`move_cost_rows` both price a move with."""
+    dz = zb - za
+    surf_len = np.sqrt(h * h + dz * dz)
+    alpha = np.degrees(np.arctan2(dz, h))
+    fb_mean = 0.5 * (fb_a + fb_b)
+    force = move_force_kn(alpha, fb_mean, coef)
+    k = np.maximum(0.5 * (k_a + k_b), s_.params.disadvantage_min)
+    return dz, surf_len, alpha, fb_mean, force, k
+
+
 def evaluate_moves(surface: RouteSurface, rows, cols, dirs) -> dict:
     """The move model for moves from cells (rows, cols) in direction codes ``dirs`` (arrays).
 
@@ -239,16 +252,9 @@ def evaluate_moves(surface: RouteSurface, rows, cols, dirs) -> dict:
     gx, gy = s_.dz_dx.ravel(), s_.dz_dy.ravel()
     lat_a = lateral_inclination_deg(gx[a], gy[a], mx, my)
     lat_b = lateral_inclination_deg(gx[b], gy[b], mx, my)
-    z = s_.dem.ravel()
-    dz = z[b] - z[a]
-    surf_len = np.sqrt(h * h + dz * dz)
-    alpha = np.degrees(np.arctan2(dz, h))
-    fb = s_.resistance_kn.ravel()
-    fb_mean = 0.5 * (fb[a] + fb[b])
-    force = move_force_kn(alpha, fb_mean, coef)
+    z, fb, kd = s_.dem.ravel(), s_.resistance_kn.ravel(), s_.disadvantage.ravel()
+    dz, surf_len, alpha, fb_mean, force, k = _move_pieces(s_, coef, h, z[a], z[b], fb[a], fb[b], kd[a], kd[b])
     speed = move_speed_m_s(force, dz / h, fb_mean, coef)
-    kd = s_.disadvantage.ravel()
-    k = np.maximum(0.5 * (kd[a] + kd[b]), s_.params.disadvantage_min)
     go = open_ & (lat_a <= s_.lateral_limit_deg) & (lat_b <= s_.lateral_limit_deg) & power_ok(force, coef)
     energy = surf_len * force
     time = surf_len / speed
@@ -308,14 +314,10 @@ def move_cost_rows(surface: RouteSurface, direction: int, r0: int, r1: int) -> n
         for gx, gy in ((s_.dz_dx[rows], s_.dz_dy[rows]), (_shifted(s_.dz_dx, r0, r1, dr, dc, 0.0),
                                                           _shifted(s_.dz_dy, r0, r1, dr, dc, 0.0))):
             go &= lateral_inclination_deg(gx, gy, mx, my) <= s_.lateral_limit_deg
-    dz = zb - za
-    surf_len = np.sqrt(h * h + dz * dz)
-    alpha = np.degrees(np.arctan2(dz, h))
-    fb_mean = 0.5 * (s_.resistance_kn[rows] + _shifted(s_.resistance_kn, r0, r1, dr, dc, 0.0))
-    force = move_force_kn(alpha, fb_mean, coef)
+    dz, surf_len, _alpha, fb_mean, force, k = _move_pieces(
+        s_, coef, h, za, zb, s_.resistance_kn[rows], _shifted(s_.resistance_kn, r0, r1, dr, dc, 0.0),
+        s_.disadvantage[rows], _shifted(s_.disadvantage, r0, r1, dr, dc, 1.0))
     go &= power_ok(force, coef)
-    k = np.maximum(0.5 * (s_.disadvantage[rows] + _shifted(s_.disadvantage, r0, r1, dr, dc, 1.0)),
-                   s_.params.disadvantage_min)
     if s_.cost == "energy":
         base = surf_len * force
     else:
