@@ -32,7 +32,7 @@ import shutil
 import threading
 import uuid
 from collections import OrderedDict
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, replace
 
@@ -378,8 +378,6 @@ def _run(submit, n, inputs, outputs, grid, block_rows, halo, feedback, progress_
     p0, p1 = progress_range
     temps, out_ds, in_ds, folders, final = {}, {}, {}, {}, {}
     ok = False
-    done: queue.Queue = queue.Queue()
-    pending = {}
     with rio._gdal_exceptions():
         try:
             in_ds.update(rio.open_aligned_inputs(inputs, grid))
@@ -391,22 +389,17 @@ def _run(submit, n, inputs, outputs, grid, block_rows, halo, feedback, progress_
                 folders[name] = _hidden_folder(spec.path)
             tiles = (grid, {name: replace(spec, path=folders[name]) for name, spec in vrts.items()}) if vrts else None
             writer = rio._BlockWriter(out_ds, specs)
-            todo = list(reversed(windows))
             rows_done = 0
-            while todo or pending:
-                while todo and len(pending) < 2 * n:
-                    win = todo.pop()
-                    fut = submit(win, tiles)
-                    pending[fut] = win
-                    fut.add_done_callback(done.put)
-                fut = _next_done(done, feedback)
-                win = pending.pop(fut)
-                result, part = _result(fut, win)
-                writer.write(writer.prepare(result, win))
-                merge_stats(stats, part)
-                rows_done += win.n_rows
-                if feedback is not None:
-                    feedback.setProgress(p0 + (p1 - p0) * rows_done / max(1, grid.ysize))
+            with contextlib.closing(completed_in_turn(windows, lambda w: submit(w, tiles), n, feedback,
+                                                      cancel)) as finished:
+                for win, fut in finished:
+                    result, part = future_result(fut, f"block {win.index + 1} of {win.count} (rows {win.row_off} … "
+                                                      f"{win.row_off + win.n_rows})")
+                    writer.write(writer.prepare(result, win))
+                    merge_stats(stats, part)
+                    rows_done += win.n_rows
+                    if feedback is not None:
+                        feedback.setProgress(p0 + (p1 - p0) * rows_done / max(1, grid.ysize))
             for name in list(out_ds):
                 out_ds[name] = None  # close: writes the last tiles and the TIFF directory
             for name, spec in vrts.items():
@@ -414,9 +407,6 @@ def _run(submit, n, inputs, outputs, grid, block_rows, halo, feedback, progress_
                 del folders[name]
             ok = True
         finally:
-            if pending:
-                with contextlib.suppress(Exception):
-                    cancel(list(pending))
             out_ds.clear()
             if not ok:
                 for tmp in temps.values():
@@ -484,15 +474,35 @@ def _next_done(done: queue.Queue, feedback):
             continue
 
 
-def _result(fut, win):
-    """The result of a block's future; a block Dask gave up on (its workers died) is a :class:`ClusterError`."""
+def completed_in_turn(items: Sequence, submit, n: int, feedback, cancel):
+    """Submit ``items`` (``submit(item)`` → a future; at most 2·n in flight: bounded memory) and yield
+    ``(item, future)`` as each finishes.  Cancel is checked while waiting (:func:`_next_done`); the
+    futures still pending when the caller stops (an error, a cancel) are given to ``cancel``."""
+    done: queue.Queue = queue.Queue()
+    pending = {}
+    todo = list(reversed(items))
+    try:
+        while todo or pending:
+            while todo and len(pending) < 2 * n:
+                item = todo.pop()
+                fut = submit(item)
+                pending[fut] = item
+                fut.add_done_callback(done.put)
+            fut = _next_done(done, feedback)
+            yield pending.pop(fut), fut
+    finally:
+        if pending:
+            with contextlib.suppress(Exception):
+                cancel(list(pending))
+
+
+def future_result(fut, what: str):
+    """The result of a future; one Dask gave up on (its workers died) is a :class:`ClusterError` naming ``what``."""
     try:
         return fut.result()
     except Exception as exc:
         if type(exc).__name__ == "KilledWorker":
-            raise ClusterError(f"block {win.index + 1} of {win.count} (rows {win.row_off} … "
-                               f"{win.row_off + win.n_rows}) failed: the Dask workers running it died "
-                               f"({exc})") from exc
+            raise ClusterError(f"{what} failed: the Dask workers running it died ({exc})") from exc
         raise
 
 

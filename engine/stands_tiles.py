@@ -27,6 +27,7 @@ stand on RESISTANCE_EMPTY) is certified the same way with a forward search from 
 
 from __future__ import annotations
 
+import contextlib
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -319,37 +320,14 @@ def run_tiles(tiles: Sequence[Tile], inputs: TileInputs, scheduler="", feedback=
             done_stands += size
             report()
         return [r for t in tiles for r in results[t.index]]
-    import queue
-
-    done: queue.Queue = queue.Queue()
-    pending = {}
     with blocks._dask_client(spec) as client:
         n = max(1, sum(w.get("nthreads", 1) for w in client.scheduler_info().get("workers", {}).values()))
-        todo = list(reversed(tiles))
-        try:
-            while todo or pending:
-                while todo and len(pending) < 2 * n:
-                    t = todo.pop()
-                    fut = client.submit(route_tile, t, inputs, pure=False)
-                    pending[fut] = t
-                    fut.add_done_callback(done.put)
-                fut = blocks._next_done(done, feedback)
-                t = pending.pop(fut)
-                results[t.index] = _tile_result(fut, t)
+        submit = lambda t: client.submit(route_tile, t, inputs, pure=False)  # noqa: E731
+        with contextlib.closing(blocks.completed_in_turn(tiles, submit, n, feedback, client.cancel)) as finished:
+            for t, fut in finished:
+                results[t.index] = blocks.future_result(
+                    fut, f"tile {t.index + 1} of {t.count} (rows {t.box[0]} … {t.box[1]}, "
+                         f"columns {t.box[2]} … {t.box[3]})")
                 done_stands += len(t.stands)
                 report()
-        finally:
-            if pending:
-                client.cancel(list(pending))
     return [r for t in tiles for r in results[t.index]]
-
-
-def _tile_result(fut, tile: Tile):
-    try:
-        return fut.result()
-    except Exception as exc:
-        if type(exc).__name__ == "KilledWorker":
-            raise blocks.ClusterError(f"tile {tile.index + 1} of {tile.count} (rows {tile.box[0]} … {tile.box[1]}, "
-                                      f"columns {tile.box[2]} … {tile.box[3]}) failed: the Dask workers running it "
-                                      f"died ({exc})") from exc
-        raise
